@@ -1,0 +1,139 @@
+#pragma once
+// The material interface (after ASPECT's material models): one object per run, evaluated for all
+// quadrature points of a cell at once, inputs struct in, outputs struct out. A material knows
+// nothing of meshes: its update is callable at one material point (n_points = 1) for unit tests.
+//
+// State. Each point has a flat vector of internal variables. `committed` is the state at the
+// last converged step (read only); the material writes the updated state into `state`. An
+// explicit step commits every step; a Newton iteration re-evaluates from the same committed
+// state until the load step converges. Staggered nonlocal operators read neighbours' committed
+// values (seed eq. 4.44).
+#include <deal.II/base/array_view.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/point.h>
+#include <deal.II/base/symmetric_tensor.h>
+
+#include <fracas/core/plugin_registry.h>
+
+#include <string>
+#include <vector>
+
+namespace fracas
+{
+  /** How a 2D problem treats the third direction. 3D problems use `three_d`. */
+  enum class PlaneCondition
+  {
+    plane_strain,
+    plane_stress,
+    three_d
+  };
+
+  /** Per-run facts a material may need, set before initialize(). */
+  struct MaterialContext
+  {
+    unsigned int   dim   = 3;
+    PlaneCondition plane = PlaneCondition::three_d;
+  };
+
+  template <int dim>
+  struct MaterialInputs
+  {
+    explicit MaterialInputs(const unsigned int n = 0) { resize(n); }
+    void resize(const unsigned int n)
+    {
+      strain.resize(n);
+      strain_increment.resize(n);
+      position.resize(n);
+      committed.resize(n);
+      state.resize(n);
+    }
+    unsigned int n_points() const { return strain.size(); }
+
+    /** Small strain at the end of the step (or at the current Newton iterate). */
+    std::vector<dealii::SymmetricTensor<2, dim>> strain;
+    /** Strain increment over the step (Ch. 2 drives hypoelastic and DEM points with it). */
+    std::vector<dealii::SymmetricTensor<2, dim>> strain_increment;
+    std::vector<dealii::Point<dim>>              position;
+    /** Internal variables at the last converged step. */
+    std::vector<dealii::ArrayView<const double>> committed;
+    /** Where the updated internal variables are written (same length as committed). */
+    std::vector<dealii::ArrayView<double>> state;
+    /** Element size h_e: sqrt(area) in 2D, cbrt(volume) in 3D (seed eq. 4.52). */
+    double element_size = 1.0;
+    double time         = 0.0;
+    double time_step    = 0.0;
+    /** Whether outputs.tangent must be filled (implicit integrators). */
+    bool need_tangent = false;
+  };
+
+  template <int dim>
+  struct MaterialOutputs
+  {
+    explicit MaterialOutputs(const unsigned int n = 0) { resize(n); }
+    void resize(const unsigned int n)
+    {
+      stress.resize(n);
+      tangent.resize(n);
+      stored_energy_density.assign(n, 0.0);
+      dissipated_energy_density.assign(n, 0.0);
+    }
+    std::vector<dealii::SymmetricTensor<2, dim>> stress;
+    /** d stress / d strain, filled only when inputs.need_tangent. Say in the plugin's
+        description whether it is consistent or secant. */
+    std::vector<dealii::SymmetricTensor<4, dim>> tangent;
+    /** Recoverable (elastic) energy per unit volume at the updated state. */
+    std::vector<double> stored_energy_density;
+    /** Cumulative dissipated energy per unit volume at the updated state. */
+    std::vector<double> dissipated_energy_density;
+  };
+
+  template <int dim>
+  class Material
+  {
+  public:
+    virtual ~Material() = default;
+
+    /** Called with prm inside "Material model/<Name>". Throw InputError on bad values. */
+    virtual void parse_parameters(dealii::ParameterHandler &prm) = 0;
+    /** Called once after parse_parameters, before any evaluate(). */
+    virtual void initialize(const MaterialContext &context) { this->context = context; }
+
+    virtual unsigned int             n_state_variables() const { return 0; }
+    virtual std::vector<std::string> state_variable_names() const { return {}; }
+    /** Initial internal variables of one point (size n_state_variables()). */
+    virtual void initialize_state(dealii::ArrayView<double> state) const
+    {
+      for (auto &s : state)
+        s = 0.;
+    }
+
+    /** The update for all points of inputs (a cell's quadrature points, or one point). */
+    virtual void evaluate(const MaterialInputs<dim> &in, MaterialOutputs<dim> &out) const = 0;
+
+    /** Mass density (kg/m^3). */
+    virtual double density() const = 0;
+    /** Undamaged elastic stiffness in the global frame (for time steps and hourglass control). */
+    virtual dealii::SymmetricTensor<4, dim> elastic_stiffness() const = 0;
+
+    /** Whether a point with these internal variables has failed (element erosion). */
+    virtual bool point_failed(dealii::ArrayView<const double> /*state*/) const { return false; }
+
+    const MaterialContext &get_context() const { return context; }
+
+  protected:
+    MaterialContext context;
+  };
+
+  template <int dim>
+  using MaterialRegistry = PluginRegistry<Material<dim>>;
+
+  /** Largest dilatational wave speed of a stiffness tensor and density: the square root of the
+      largest acoustic-tensor eigenvalue over directions (sampled), divided by rho. */
+  template <int dim>
+  double dilatational_wave_speed(const dealii::SymmetricTensor<4, dim> &C, double rho);
+} // namespace fracas
+
+/** Register a material for dim = 2 and 3: the class template MaterialClass<dim>. */
+#define FRACAS_REGISTER_MATERIAL(MaterialClass, name, description)                       \
+  FRACAS_REGISTER_PLUGIN(::fracas::Material<2>, MaterialClass<2>, name, description)     \
+  FRACAS_REGISTER_PLUGIN(::fracas::Material<3>, MaterialClass<3>, name, description)
