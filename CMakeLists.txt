@@ -33,7 +33,7 @@ file(GLOB FRACAS_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/source/output/*.cc)
 add_library(fracas_core SHARED ${FRACAS_CORE_SOURCES})
 target_include_directories(fracas_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_link_libraries(fracas_core PUBLIC Eigen3::Eigen)
+target_link_libraries(fracas_core Eigen3::Eigen)
 deal_ii_setup_target(fracas_core)
 
 # Subsystems (DEM, HRSA, Dafalias-Manzari, ...) live in source/<name>/ with their own

@@ -1,0 +1,2 @@
+// Placeholder entry point; the driver is source/core/driver.cc.
+int main() { return 0; }
