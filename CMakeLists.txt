@@ -27,6 +27,7 @@ set(FRACAS_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with numpy and matplot
 file(GLOB FRACAS_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/source/core/*.cc
   ${CMAKE_SOURCE_DIR}/source/mesh/*.cc
+  ${CMAKE_SOURCE_DIR}/source/fe/*.cc
   ${CMAKE_SOURCE_DIR}/source/material/*.cc
   ${CMAKE_SOURCE_DIR}/source/scene/*.cc
   ${CMAKE_SOURCE_DIR}/source/integrator/*.cc

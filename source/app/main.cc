@@ -1,2 +1,4 @@
-// Placeholder entry point; the driver is source/core/driver.cc.
-int main() { return 0; }
+// fracas: see include/fracas/core/driver.h.
+#include <fracas/core/driver.h>
+
+int main(int argc, char **argv) { return fracas::run_main(argc, argv); }

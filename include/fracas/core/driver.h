@@ -1,0 +1,8 @@
+#pragma once
+// The fracas command line: fracas FILE.prm [--set "Section/Name=value" ...] [--output-dir DIR]
+//                          fracas --print-parameters | --help
+// Exit status: 0 success, 2 input error, 3 numerical failure.
+namespace fracas
+{
+  int run_main(int argc, char **argv);
+}

@@ -1,0 +1,181 @@
+#pragma once
+// The continuum problem on a distributed mesh: Q1 displacement elements (full or one-point
+// integration with Flanagan-Belytschko hourglass control), lumped mass, internal forces from a
+// pluggable material evaluated cell by cell, boundary conditions, probes, reactions and output.
+// Time integrators (include/fracas/integrator/interface.h) drive it.
+#include <deal.II/base/conditional_ostream.h>
+#include <deal.II/base/parameter_handler.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/base/quadrature_point_data.h>
+#include <deal.II/base/timer.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe_system.h>
+#include <deal.II/lac/trilinos_vector.h>
+
+#include <fracas/core/json.h>
+#include <fracas/fe/boundary_conditions.h>
+#include <fracas/material/interface.h>
+#include <fracas/scene/mesh_scene.h>
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fracas
+{
+  using VectorType = dealii::TrilinosWrappers::MPI::Vector;
+
+  /** State of one quadrature point (kept in a CellDataStorage). */
+  template <int dim>
+  struct QuadraturePointState
+  {
+    std::vector<double>             state, committed;
+    dealii::SymmetricTensor<2, dim> stress, strain;
+    double                          stored_energy = 0, dissipated_energy = 0;
+  };
+
+  /** Sums over the locally owned cells of one internal-force evaluation. */
+  struct ForceTotals
+  {
+    double stored_energy     = 0; // J (per unit thickness in 2D)
+    double dissipated_energy = 0;
+    double hourglass_energy  = 0;
+    unsigned long qp_updates = 0;
+  };
+
+  template <int dim>
+  class SolidProblem
+  {
+  public:
+    explicit SolidProblem(MPI_Comm comm);
+    ~SolidProblem();
+
+    /** Global entries used by every finite-element scene (Dimension, Finite elements, Output,
+        Boundary conditions). */
+    static void declare_parameters(dealii::ParameterHandler &prm);
+
+    /** Mesh, material, dofs, boundary conditions, mass, caches. prm at top level. Throws
+        InputError; writes nothing. */
+    void setup(dealii::ParameterHandler &prm, MeshScene<dim> &scene, PlaneCondition plane);
+
+    // ---- operations used by the integrators -------------------------------------------
+    /** f_int(u): assembles internal (+ hourglass) forces into f (owned), updates the points'
+        trial state from their committed state, stores stress/strain/energies per point. */
+    ForceTotals internal_force(const VectorType &u_ghosted, const VectorType &u_old_ghosted,
+                               VectorType &f, double time, double time_step);
+    /** Accept the trial state of every point (end of a converged step). */
+    void commit_state();
+    /** External (traction) force at time t into f (owned). */
+    void external_force(double time, VectorType &f) const;
+
+    /** Minimum over cells of the element critical step 2/omega_max (lumped mass, undamaged
+        elastic stiffness), and the simple estimate h_min / c_d. */
+    double critical_time_step() const { return dt_critical; }
+    double critical_time_step_estimate() const { return dt_estimate; }
+
+    /** Nodal values of a vector field at the owned dofs. */
+    void interpolate_nodal(const std::function<dealii::Tensor<1, dim>(const dealii::Point<dim> &)> &field,
+                           VectorType &v) const;
+
+    // ---- kinematic constraints on owned dofs -------------------------------------------
+    enum class DofKind : unsigned char
+    {
+      free,
+      zero,
+      velocity,
+      displacement
+    };
+    struct Constraint
+    {
+      unsigned int local; // index into the owned range
+      DofKind      kind;
+      double       value;
+      int          bc; // index into boundary_conditions (for the ramp)
+    };
+    const std::vector<Constraint> &constraints() const { return kinematic; }
+
+    // ---- probes and reactions ------------------------------------------------------------
+    std::vector<std::string> probe_columns() const;
+    /** Displacement and velocity components of each probe (collective). */
+    std::vector<double> probe_values(const VectorType &u, const VectorType &v) const;
+    std::vector<std::string> reaction_columns() const;
+    /** Sum of r over the constrained dofs of each reaction boundary (collective). */
+    std::vector<double> reaction_values(const VectorType &r) const;
+
+    // ---- output ---------------------------------------------------------------------------
+    /** Writes solution-NNNN.pvtu (+ .vtu per rank) and updates solution.pvd (collective). */
+    void write_vtu(const std::string &directory, unsigned int frame, double time,
+                   const VectorType &u_ghosted, const VectorType &v_ghosted);
+
+    // ---- data -------------------------------------------------------------------------------
+    MPI_Comm                                         comm;
+    dealii::parallel::distributed::Triangulation<dim> triangulation;
+    dealii::FESystem<dim>                            fe;
+    dealii::DoFHandler<dim>                          dof_handler;
+    dealii::IndexSet                                 owned_dofs, relevant_dofs;
+    std::unique_ptr<Material<dim>>                   material;
+    std::string                                      material_name;
+    std::vector<BoundaryCondition>                   boundary_conditions;
+    std::map<std::string, dealii::types::boundary_id> boundary_ids;
+    VectorType                                       lumped_mass; // owned
+    bool                                             one_point = false;
+    double                                           hourglass_coefficient = 0.;
+    double                                           mass_scaling_dt = 0.;
+    double                                           added_mass_fraction = 0.;
+    double                                           min_element_size = 0.;
+    PlaneCondition                                   plane = PlaneCondition::three_d;
+    std::string                                      output_directory;
+    dealii::ConditionalOStream                       pcout;
+    mutable dealii::TimerOutput                      timer;
+
+    unsigned int n_cells_global() const { return triangulation.n_global_active_cells(); }
+    unsigned int n_quadrature_points() const { return n_q; }
+
+  private:
+    struct CellCache
+    {
+      std::vector<dealii::types::global_dof_index> dofs;
+      std::vector<double> grad;      // [q][vertex][d]
+      std::vector<double> JxW;       // [q]
+      std::vector<double> gamma;     // hourglass vectors [mode][vertex]
+      double              hourglass_stiffness = 0;
+      double              element_size        = 0;
+      std::vector<QuadraturePointState<dim> *> points;
+      dealii::Point<dim>  center;
+    };
+    unsigned int                                        n_q = 0, n_v = 0;
+    std::vector<unsigned int>                           dof_vertex, dof_component;
+    std::vector<CellCache>                              cells;
+    std::vector<typename dealii::Triangulation<dim>::active_cell_iterator> cell_iterators;
+    dealii::CellDataStorage<typename dealii::Triangulation<dim>::cell_iterator,
+                            QuadraturePointState<dim>>
+                            qp_storage;
+    std::vector<Constraint> kinematic;
+    std::vector<std::pair<int, std::vector<double>>> traction_loads; // bc index, owned nodal force
+    struct ProbeData
+    {
+      std::string                                  name;
+      int                                          owner = -1;
+      std::array<dealii::types::global_dof_index, dim> dofs;
+    };
+    std::vector<ProbeData> probe_data;
+    struct ReactionData
+    {
+      std::string                 name;
+      std::vector<unsigned int>   local; // owned local indices of constrained dofs
+      std::vector<unsigned int>   component;
+    };
+    std::vector<ReactionData> reaction_data;
+    double                    dt_critical = 0, dt_estimate = 0;
+    std::vector<std::pair<double, std::string>> pvd_records;
+
+    void setup_cells();
+    void setup_constraints();
+    void setup_traction();
+    void setup_probes(const MeshScene<dim> &scene);
+    void compute_mass_and_time_step();
+  };
+} // namespace fracas

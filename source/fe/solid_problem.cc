@@ -1,0 +1,739 @@
+#include <deal.II/base/utilities.h>
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/numerics/data_out.h>
+
+#include <fracas/core/input_error.h>
+#include <fracas/fe/solid_problem.h>
+#include <fracas/material/elasticity.h>
+
+#include <Eigen/Dense>
+
+#include <fstream>
+#include <limits>
+
+namespace fracas
+{
+  using namespace dealii;
+
+  template <int dim>
+  SolidProblem<dim>::SolidProblem(MPI_Comm comm)
+    : comm(comm)
+    , triangulation(comm)
+    , fe(FE_Q<dim>(1), dim)
+    , dof_handler(triangulation)
+    , pcout(std::cout, Utilities::MPI::this_mpi_process(comm) == 0)
+    , timer(comm, pcout, TimerOutput::never, TimerOutput::wall_times)
+  {}
+
+  template <int dim>
+  SolidProblem<dim>::~SolidProblem()
+  {
+    dof_handler.clear();
+  }
+
+  template <int dim>
+  void SolidProblem<dim>::declare_parameters(ParameterHandler &prm)
+  {
+    prm.enter_subsection("Finite elements");
+    prm.declare_entry("Quadrature", "full", Patterns::Selection("full|one point"),
+                      "full: 2^dim Gauss points per Q1 cell; one point: centroid quadrature "
+                      "with Flanagan-Belytschko hourglass stiffness.");
+    prm.declare_entry("Hourglass coefficient", "0.05", Patterns::Double(0., 1.),
+                      "Hourglass stiffness kappa (one-point quadrature only): the hourglass "
+                      "modes get kappa * C_max * V * (b:b) / n_vertices.");
+    prm.declare_entry("Mass scaling time step", "0", Patterns::Double(0.),
+                      "If > 0: scale the density of every cell whose critical step is below "
+                      "this value (s) so that it reaches it; the added mass is reported.");
+    prm.leave_subsection();
+    declare_boundary_condition_parameters(prm);
+  }
+
+  template <int dim>
+  void SolidProblem<dim>::setup(ParameterHandler &prm, MeshScene<dim> &scene,
+                                const PlaneCondition plane_condition)
+  {
+    TimerOutput::Scope t(timer, "setup");
+    plane = plane_condition;
+
+    prm.enter_subsection("Finite elements");
+    one_point             = prm.get("Quadrature") == "one point";
+    hourglass_coefficient = prm.get_double("Hourglass coefficient");
+    mass_scaling_dt       = prm.get_double("Mass scaling time step");
+    prm.leave_subsection();
+
+    prm.enter_subsection("Material model");
+    material_name = prm.get("Model name");
+    material = MaterialRegistry<dim>::instance().create(material_name, "Material model/Model name");
+    prm.enter_subsection(MaterialRegistry<dim>::subsection_name(material_name));
+    material->parse_parameters(prm);
+    prm.leave_subsection();
+    prm.leave_subsection();
+    MaterialContext context;
+    context.dim   = dim;
+    context.plane = plane;
+    material->initialize(context);
+
+    boundary_ids        = scene.boundary_names();
+    boundary_conditions = parse_boundary_conditions(prm, boundary_ids, dim);
+    for (const auto &bc : scene.scene_boundary_conditions())
+      boundary_conditions.push_back(bc);
+
+    scene.create_mesh(triangulation);
+    dof_handler.distribute_dofs(fe);
+    owned_dofs = dof_handler.locally_owned_dofs();
+    DoFTools::extract_locally_relevant_dofs(dof_handler, relevant_dofs);
+
+    setup_cells();
+    setup_constraints();
+    setup_traction();
+    compute_mass_and_time_step();
+    setup_probes(scene);
+  }
+
+  namespace
+  {
+    std::vector<double> sum_over_ranks(std::vector<double> v, MPI_Comm comm)
+    {
+      MPI_Allreduce(MPI_IN_PLACE, v.data(), v.size(), MPI_DOUBLE, MPI_SUM, comm);
+      return v;
+    }
+
+    /** Hourglass base vector alpha at reference vertex v (deal.II lexicographic order). */
+    template <int dim>
+    double hourglass_base(const unsigned int alpha, const unsigned int v)
+    {
+      const auto s = [v](const unsigned int d) { return ((v >> d) & 1U) ? 1. : -1.; };
+      if (dim == 2)
+        return s(0) * s(1);
+      switch (alpha)
+        {
+          case 0: return s(0) * s(1);
+          case 1: return s(1) * s(2);
+          case 2: return s(0) * s(2);
+          default: return s(0) * s(1) * s(2);
+        }
+    }
+    constexpr unsigned int n_hourglass_modes(const int dim) { return dim == 2 ? 1 : 4; }
+  } // namespace
+
+  template <int dim>
+  void SolidProblem<dim>::setup_cells()
+  {
+    const QGauss<dim> quadrature(one_point ? 1 : 2);
+    n_q = quadrature.size();
+    n_v = GeometryInfo<dim>::vertices_per_cell;
+    FEValues<dim> fe_values(fe, quadrature,
+                            update_gradients | update_JxW_values | update_quadrature_points);
+    dof_vertex.resize(fe.n_dofs_per_cell());
+    dof_component.resize(fe.n_dofs_per_cell());
+    for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+      {
+        dof_component[i] = fe.system_to_component_index(i).first;
+        dof_vertex[i]    = fe.system_to_component_index(i).second;
+      }
+
+    const auto   C    = material->elastic_stiffness();
+    double       Cmax = 0;
+    for (unsigned int i = 0; i < dim; ++i)
+      Cmax = std::max(Cmax, C[i][i][i][i]);
+
+    qp_storage.initialize(triangulation.begin_active(), triangulation.end(), n_q);
+    cells.clear();
+    cell_iterators.clear();
+    const unsigned int n_state = material->n_state_variables();
+    min_element_size           = std::numeric_limits<double>::max();
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        {
+          fe_values.reinit(cell);
+          CellCache c;
+          c.dofs.resize(fe.n_dofs_per_cell());
+          cell->get_dof_indices(c.dofs);
+          c.grad.resize(n_q * n_v * dim);
+          c.JxW.resize(n_q);
+          for (unsigned int q = 0; q < n_q; ++q)
+            {
+              c.JxW[q] = fe_values.JxW(q);
+              for (unsigned int v = 0; v < n_v; ++v)
+                {
+                  const auto g = fe_values.shape_grad_component(fe.component_to_system_index(0, v), q, 0);
+                  for (unsigned int d = 0; d < dim; ++d)
+                    c.grad[(q * n_v + v) * dim + d] = g[d];
+                }
+            }
+          const double volume = cell->measure();
+          c.element_size      = std::pow(volume, 1. / dim); // seed eq. (4.52): h_e
+          min_element_size    = std::min(min_element_size, cell->minimum_vertex_distance());
+          c.center            = cell->center();
+          if (one_point)
+            {
+              // Flanagan-Belytschko: gamma_a = h_a - (h_a . x_i) b_i, orthogonal to linear fields.
+              const unsigned int nm = n_hourglass_modes(dim);
+              c.gamma.assign(nm * n_v, 0.);
+              double bb = 0;
+              for (unsigned int v = 0; v < n_v; ++v)
+                for (unsigned int d = 0; d < dim; ++d)
+                  bb += c.grad[v * dim + d] * c.grad[v * dim + d];
+              for (unsigned int a = 0; a < nm; ++a)
+                {
+                  Tensor<1, dim> hx;
+                  for (unsigned int v = 0; v < n_v; ++v)
+                    hx += hourglass_base<dim>(a, v) * cell->vertex(v);
+                  for (unsigned int v = 0; v < n_v; ++v)
+                    {
+                      double s = hourglass_base<dim>(a, v);
+                      for (unsigned int d = 0; d < dim; ++d)
+                        s -= hx[d] * c.grad[v * dim + d];
+                      c.gamma[a * n_v + v] = s;
+                    }
+                }
+              c.hourglass_stiffness = hourglass_coefficient * Cmax * volume * bb / n_v;
+            }
+          const auto pts = qp_storage.get_data(cell);
+          for (unsigned int q = 0; q < n_q; ++q)
+            {
+              pts[q]->state.resize(n_state);
+              material->initialize_state(make_array_view(pts[q]->state));
+              pts[q]->committed = pts[q]->state;
+              c.points.push_back(pts[q].get());
+            }
+          cells.push_back(std::move(c));
+          cell_iterators.push_back(cell);
+        }
+    min_element_size = Utilities::MPI::min(min_element_size, comm);
+  }
+
+  template <int dim>
+  void SolidProblem<dim>::setup_constraints()
+  {
+    // Per owned dof: kind, value, bc index. Conflicts and empty boundaries are collective errors.
+    const unsigned int               n_owned = owned_dofs.n_elements();
+    std::vector<Constraint>          table(n_owned, Constraint{0, DofKind::free, 0., -1});
+    std::string                      conflict;
+    std::vector<unsigned long>       face_count(boundary_conditions.size(), 0);
+    std::map<std::string, std::map<unsigned int, unsigned int>> reaction_dofs;
+    bool                             not_axis_aligned = false;
+    std::string                      not_aligned_name;
+
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (!cell->is_artificial())
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary())
+            {
+              const auto face = cell->face(f);
+              for (unsigned int b = 0; b < boundary_conditions.size(); ++b)
+                {
+                  const BoundaryCondition &bc = boundary_conditions[b];
+                  if (bc.type == BoundaryCondition::Type::traction ||
+                      boundary_ids.at(bc.boundary) != face->boundary_id())
+                    continue;
+                  if (cell->is_locally_owned())
+                    ++face_count[b];
+                  std::array<bool, 3> comps = bc.components;
+                  if (bc.type == BoundaryCondition::Type::symmetry)
+                    {
+                      // The normal is the axis along which the face has no extent.
+                      double   lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+                      for (unsigned int v = 0; v < face->n_vertices(); ++v)
+                        for (unsigned int d = 0; d < dim; ++d)
+                          {
+                            lo[d] = std::min(lo[d], face->vertex(v)[d]);
+                            hi[d] = std::max(hi[d], face->vertex(v)[d]);
+                          }
+                      unsigned int axis = 0;
+                      for (unsigned int d = 1; d < dim; ++d)
+                        if (hi[d] - lo[d] < hi[axis] - lo[axis])
+                          axis = d;
+                      if (hi[axis] - lo[axis] > 1e-8 * face->diameter())
+                        {
+                          not_axis_aligned = true;
+                          not_aligned_name = bc.boundary;
+                        }
+                      comps       = {{false, false, false}};
+                      comps[axis] = true;
+                    }
+                  for (unsigned int v = 0; v < face->n_vertices(); ++v)
+                    for (unsigned int d = 0; d < dim; ++d)
+                      if (comps[d])
+                        {
+                          const auto dof = face->vertex_dof_index(v, d);
+                          if (!owned_dofs.is_element(dof))
+                            continue;
+                          const unsigned int local = owned_dofs.index_within_set(dof);
+                          DofKind            kind  = DofKind::zero;
+                          double             value = 0.;
+                          if (bc.type == BoundaryCondition::Type::velocity ||
+                              bc.type == BoundaryCondition::Type::displacement)
+                            {
+                              value = bc.value[d];
+                              if (value != 0. || bc.type == BoundaryCondition::Type::velocity)
+                                kind = bc.type == BoundaryCondition::Type::velocity ?
+                                         DofKind::velocity :
+                                         DofKind::displacement;
+                            }
+                          Constraint &c = table[local];
+                          if (c.kind != DofKind::free &&
+                              !(c.kind == kind && c.value == value) &&
+                              !(c.kind == DofKind::zero && kind == DofKind::zero))
+                            conflict = "boundary '" + bc.boundary + "' and boundary '" +
+                                       boundary_conditions[c.bc].boundary +
+                                       "' prescribe different values of the same component at a "
+                                       "shared node";
+                          c = Constraint{local, kind, value, static_cast<int>(b)};
+                          reaction_dofs[bc.boundary][local] = d;
+                        }
+                }
+            }
+    // Collective checks.
+    if (Utilities::MPI::max(static_cast<int>(!conflict.empty()), comm))
+      throw InputError("Boundary conditions", conflict.empty() ? "conflicting constraints at a node shared by two boundaries" : conflict);
+    if (Utilities::MPI::max(static_cast<int>(not_axis_aligned), comm))
+      throw InputError("Boundary conditions/Symmetry",
+                       "boundary '" + not_aligned_name + "' is not axis-aligned");
+    for (unsigned int b = 0; b < boundary_conditions.size(); ++b)
+      if (Utilities::MPI::sum(face_count[b], comm) == 0 &&
+          boundary_conditions[b].type != BoundaryCondition::Type::traction)
+        throw InputError("Boundary conditions",
+                         "boundary '" + boundary_conditions[b].boundary +
+                           "' has no faces in this mesh");
+
+    kinematic.clear();
+    for (const auto &c : table)
+      if (c.kind != DofKind::free)
+        kinematic.push_back(c);
+
+    // Reaction columns: every boundary with kinematic constraints, in the order of the names.
+    reaction_data.clear();
+    for (const auto &bc : boundary_conditions)
+      if (bc.type != BoundaryCondition::Type::traction)
+        {
+          bool seen = false;
+          for (const auto &r : reaction_data)
+            seen = seen || r.name == bc.boundary;
+          if (seen)
+            continue;
+          ReactionData r;
+          r.name = bc.boundary;
+          for (const auto &[local, comp] : reaction_dofs[bc.boundary])
+            {
+              r.local.push_back(local);
+              r.component.push_back(comp);
+            }
+          reaction_data.push_back(r);
+        }
+  }
+
+  template <int dim>
+  void SolidProblem<dim>::setup_traction()
+  {
+    traction_loads.clear();
+    const QGauss<dim - 1> face_quadrature(2);
+    FEFaceValues<dim>     fe_face(fe, face_quadrature, update_values | update_JxW_values);
+    for (unsigned int b = 0; b < boundary_conditions.size(); ++b)
+      {
+        const BoundaryCondition &bc = boundary_conditions[b];
+        if (bc.type != BoundaryCondition::Type::traction)
+          continue;
+        VectorType                           F(owned_dofs, comm);
+        std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+        Vector<double>                       local(fe.n_dofs_per_cell());
+        unsigned long                        n_faces = 0;
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          if (cell->is_locally_owned())
+            for (const unsigned int f : cell->face_indices())
+              if (cell->face(f)->at_boundary() &&
+                  cell->face(f)->boundary_id() == boundary_ids.at(bc.boundary))
+                {
+                  ++n_faces;
+                  fe_face.reinit(cell, f);
+                  local = 0;
+                  for (unsigned int q = 0; q < face_quadrature.size(); ++q)
+                    for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+                      local(i) += fe_face.shape_value(i, q) * bc.value[dof_component[i]] *
+                                  fe_face.JxW(q);
+                  cell->get_dof_indices(dofs);
+                  F.add(dofs, local);
+                }
+        F.compress(VectorOperation::add);
+        if (Utilities::MPI::sum(n_faces, comm) == 0)
+          throw InputError("Boundary conditions/Traction",
+                           "boundary '" + bc.boundary + "' has no faces in this mesh");
+        traction_loads.emplace_back(b, std::vector<double>(F.begin(), F.end()));
+      }
+  }
+
+  template <int dim>
+  void SolidProblem<dim>::external_force(const double time, VectorType &f) const
+  {
+    f = 0.;
+    double *p = f.begin();
+    for (const auto &[b, F] : traction_loads)
+      {
+        const double r = boundary_conditions[b].ramp(time);
+        for (std::size_t i = 0; i < F.size(); ++i)
+          p[i] += r * F[i];
+      }
+  }
+
+  template <int dim>
+  void SolidProblem<dim>::compute_mass_and_time_step()
+  {
+    // Element critical step: omega_max^2 = largest eigenvalue of M_e^-1/2 K_e M_e^-1/2 with
+    // the lumped (row-sum) mass and the undamaged elastic stiffness; dt_e = 2 / omega_max.
+    // The global critical step is bounded below by the smallest element value.
+    const auto         C     = material->elastic_stiffness();
+    const double       rho   = material->density();
+    const QGauss<dim>  mass_quadrature(2);
+    FEValues<dim>      fe_values(fe, mass_quadrature, update_values | update_JxW_values);
+    const unsigned int n     = n_v * dim;
+    VectorType         mass(owned_dofs, comm);
+    Vector<double>     local(fe.n_dofs_per_cell());
+    double             dt_min = std::numeric_limits<double>::max(), added = 0, total = 0;
+    Eigen::MatrixXd    K(n, n);
+    for (unsigned int ci = 0; ci < cells.size(); ++ci)
+      {
+        const CellCache &c = cells[ci];
+        fe_values.reinit(cell_iterators[ci]);
+        std::vector<double> m(n_v, 0.);
+        for (unsigned int q = 0; q < mass_quadrature.size(); ++q)
+          for (unsigned int v = 0; v < n_v; ++v)
+            m[v] += rho * fe_values.shape_value(fe.component_to_system_index(0, v), q) *
+                    fe_values.JxW(q);
+        K.setZero();
+        for (unsigned int q = 0; q < n_q; ++q)
+          for (unsigned int a = 0; a < n_v; ++a)
+            for (unsigned int i = 0; i < dim; ++i)
+              for (unsigned int b = 0; b < n_v; ++b)
+                for (unsigned int k = 0; k < dim; ++k)
+                  {
+                    double s = 0;
+                    for (unsigned int j = 0; j < dim; ++j)
+                      for (unsigned int l = 0; l < dim; ++l)
+                        s += c.grad[(q * n_v + a) * dim + j] * C[i][j][k][l] *
+                             c.grad[(q * n_v + b) * dim + l];
+                    K(a * dim + i, b * dim + k) += s * c.JxW[q];
+                  }
+        if (one_point)
+          for (unsigned int al = 0; al < c.gamma.size() / n_v; ++al)
+            for (unsigned int a = 0; a < n_v; ++a)
+              for (unsigned int b = 0; b < n_v; ++b)
+                for (unsigned int i = 0; i < dim; ++i)
+                  K(a * dim + i, b * dim + i) +=
+                    c.hourglass_stiffness * c.gamma[al * n_v + a] * c.gamma[al * n_v + b];
+        for (unsigned int a = 0; a < n; ++a)
+          for (unsigned int b = 0; b < n; ++b)
+            K(a, b) /= std::sqrt(m[a / dim] * m[b / dim]);
+        const double omega2 =
+          Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(K, Eigen::EigenvaluesOnly)
+            .eigenvalues()
+            .maxCoeff();
+        double dt_e   = 2. / std::sqrt(omega2);
+        double factor = 1.;
+        if (mass_scaling_dt > 0 && dt_e < mass_scaling_dt)
+          {
+            factor = (mass_scaling_dt / dt_e) * (mass_scaling_dt / dt_e);
+            dt_e   = mass_scaling_dt;
+          }
+        dt_min = std::min(dt_min, dt_e);
+        local  = 0;
+        for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
+          local(i) = factor * m[dof_vertex[i]];
+        for (unsigned int v = 0; v < n_v; ++v)
+          {
+            total += m[v];
+            added += (factor - 1.) * m[v];
+          }
+        mass.add(c.dofs, local);
+      }
+    mass.compress(VectorOperation::add);
+    lumped_mass         = mass;
+    dt_critical         = Utilities::MPI::min(dt_min, comm);
+    added_mass_fraction = Utilities::MPI::sum(added, comm) /
+                          std::max(Utilities::MPI::sum(total, comm), 1e-300);
+    dt_estimate = min_element_size / dilatational_wave_speed<dim>(C, rho);
+  }
+
+  template <int dim>
+  void SolidProblem<dim>::setup_probes(const MeshScene<dim> &scene)
+  {
+    probe_data.clear();
+    const int rank = Utilities::MPI::this_mpi_process(comm);
+    for (const auto &p : scene.probes())
+      {
+        double                                     best = std::numeric_limits<double>::max();
+        std::array<types::global_dof_index, dim> dofs{};
+        for (const auto &cell : dof_handler.active_cell_iterators())
+          if (cell->is_locally_owned())
+            for (unsigned int v = 0; v < n_v; ++v)
+              {
+                const double d = cell->vertex(v).distance(p.location);
+                if (d < best && owned_dofs.is_element(cell->vertex_dof_index(v, 0)))
+                  {
+                    best = d;
+                    for (unsigned int c = 0; c < dim; ++c)
+                      dofs[c] = cell->vertex_dof_index(v, c);
+                  }
+              }
+        // The nearest node, ties broken by the lowest rank: the same node on any partition
+        // unless two nodes are exactly equidistant.
+        const double global_best = Utilities::MPI::min(best, comm);
+        const int    owner = Utilities::MPI::min(best == global_best ? rank : 1 << 30, comm);
+        ProbeData    pd;
+        pd.name  = p.name;
+        pd.owner = owner;
+        pd.dofs  = dofs;
+        probe_data.push_back(pd);
+      }
+  }
+
+  template <int dim>
+  std::vector<std::string> SolidProblem<dim>::probe_columns() const
+  {
+    std::vector<std::string> c;
+    const char              *xyz[] = {"x", "y", "z"};
+    for (const auto &p : probe_data)
+      {
+        for (unsigned int d = 0; d < dim; ++d)
+          c.push_back(p.name + "_u" + xyz[d]);
+        for (unsigned int d = 0; d < dim; ++d)
+          c.push_back(p.name + "_v" + xyz[d]);
+      }
+    return c;
+  }
+
+  template <int dim>
+  std::vector<double> SolidProblem<dim>::probe_values(const VectorType &u, const VectorType &v) const
+  {
+    const int           rank = Utilities::MPI::this_mpi_process(comm);
+    std::vector<double> values;
+    for (const auto &p : probe_data)
+      {
+        for (const VectorType *vec : {&u, &v})
+          for (unsigned int d = 0; d < dim; ++d)
+            values.push_back(rank == p.owner ? (*vec)(p.dofs[d]) : 0.);
+      }
+    return sum_over_ranks(values, comm);
+  }
+
+  template <int dim>
+  std::vector<std::string> SolidProblem<dim>::reaction_columns() const
+  {
+    std::vector<std::string> c;
+    const char              *xyz[] = {"x", "y", "z"};
+    for (const auto &r : reaction_data)
+      {
+        std::string name = r.name;
+        for (auto &ch : name)
+          if (ch == ' ')
+            ch = '_';
+        for (unsigned int d = 0; d < dim; ++d)
+          c.push_back("reaction_" + name + "_" + xyz[d]);
+      }
+    return c;
+  }
+
+  template <int dim>
+  std::vector<double> SolidProblem<dim>::reaction_values(const VectorType &r) const
+  {
+    std::vector<double> values(reaction_data.size() * dim, 0.);
+    const double       *p = r.begin();
+    for (unsigned int k = 0; k < reaction_data.size(); ++k)
+      for (unsigned int i = 0; i < reaction_data[k].local.size(); ++i)
+        values[k * dim + reaction_data[k].component[i]] += p[reaction_data[k].local[i]];
+    return sum_over_ranks(values, comm);
+  }
+
+  template <int dim>
+  ForceTotals SolidProblem<dim>::internal_force(const VectorType &u, const VectorType &u_old,
+                                                VectorType &f, const double time,
+                                                const double time_step)
+  {
+    ForceTotals                  totals;
+    const unsigned int           nd = fe.n_dofs_per_cell();
+    static thread_local MaterialInputs<dim>  in;
+    static thread_local MaterialOutputs<dim> out;
+    in.resize(n_q);
+    out.resize(n_q);
+    in.time         = time;
+    in.time_step    = time_step;
+    in.need_tangent = false;
+    std::vector<double> ul(nd), uo(nd), fl(nd);
+    f = 0.;
+    for (CellCache &c : cells)
+      {
+        for (unsigned int i = 0; i < nd; ++i)
+          {
+            ul[i] = u(c.dofs[i]);
+            uo[i] = u_old(c.dofs[i]);
+          }
+        in.element_size = c.element_size;
+        for (unsigned int q = 0; q < n_q; ++q)
+          {
+            SymmetricTensor<2, dim> eps, eps_old;
+            const double           *g = &c.grad[q * n_v * dim];
+            for (unsigned int i = 0; i < nd; ++i)
+              {
+                const unsigned int v = dof_vertex[i], a = dof_component[i];
+                // Symmetric access: [a][b] and [b][a] are one entry, so the two halves of
+                // an off-diagonal pair add up to sym(grad u).
+                for (unsigned int b = 0; b < dim; ++b)
+                  {
+                    const double w = (a == b) ? 1. : 0.5;
+                    eps[a][b] += w * ul[i] * g[v * dim + b];
+                    eps_old[a][b] += w * uo[i] * g[v * dim + b];
+                  }
+              }
+            in.strain[q]           = eps;
+            in.strain_increment[q] = eps - eps_old;
+            in.position[q]         = c.center;
+            QuadraturePointState<dim> *p = c.points[q];
+            in.committed[q] = make_array_view(std::as_const(p->committed));
+            in.state[q]     = make_array_view(p->state);
+          }
+        material->evaluate(in, out);
+        std::fill(fl.begin(), fl.end(), 0.);
+        for (unsigned int q = 0; q < n_q; ++q)
+          {
+            QuadraturePointState<dim> *p = c.points[q];
+            p->stress                    = out.stress[q];
+            p->strain                    = in.strain[q];
+            p->stored_energy             = out.stored_energy_density[q];
+            p->dissipated_energy         = out.dissipated_energy_density[q];
+            totals.stored_energy += out.stored_energy_density[q] * c.JxW[q];
+            totals.dissipated_energy += out.dissipated_energy_density[q] * c.JxW[q];
+            const double *g = &c.grad[q * n_v * dim];
+            for (unsigned int i = 0; i < nd; ++i)
+              {
+                const unsigned int v = dof_vertex[i], a = dof_component[i];
+                double             s = 0;
+                for (unsigned int b = 0; b < dim; ++b)
+                  s += out.stress[q][a][b] * g[v * dim + b];
+                fl[i] += s * c.JxW[q];
+              }
+          }
+        totals.qp_updates += n_q;
+        if (one_point)
+          {
+            // Hourglass stiffness forces f_iI = k sum_a (sum_J u_iJ gamma_aJ) gamma_aI.
+            const unsigned int nm = c.gamma.size() / n_v;
+            for (unsigned int al = 0; al < nm; ++al)
+              {
+                double qa[3] = {0, 0, 0};
+                for (unsigned int i = 0; i < nd; ++i)
+                  qa[dof_component[i]] += ul[i] * c.gamma[al * n_v + dof_vertex[i]];
+                for (unsigned int i = 0; i < nd; ++i)
+                  fl[i] += c.hourglass_stiffness * qa[dof_component[i]] *
+                           c.gamma[al * n_v + dof_vertex[i]];
+                for (unsigned int d = 0; d < dim; ++d)
+                  totals.hourglass_energy += 0.5 * c.hourglass_stiffness * qa[d] * qa[d];
+              }
+          }
+        f.add(c.dofs, fl);
+      }
+    f.compress(VectorOperation::add);
+    totals.stored_energy += totals.hourglass_energy;
+    return totals;
+  }
+
+  template <int dim>
+  void SolidProblem<dim>::interpolate_nodal(
+    const std::function<Tensor<1, dim>(const Point<dim> &)> &field, VectorType &v) const
+  {
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned())
+        for (unsigned int k = 0; k < n_v; ++k)
+          {
+            const Tensor<1, dim> value = field(cell->vertex(k));
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                const auto dof = cell->vertex_dof_index(k, d);
+                if (owned_dofs.is_element(dof))
+                  v(dof) = value[d];
+              }
+          }
+    v.compress(VectorOperation::insert);
+  }
+
+  template <int dim>
+  void SolidProblem<dim>::commit_state()
+  {
+    if (material->n_state_variables() == 0)
+      return;
+    for (CellCache &c : cells)
+      for (auto *p : c.points)
+        p->committed = p->state;
+  }
+
+  template <int dim>
+  void SolidProblem<dim>::write_vtu(const std::string &directory, const unsigned int frame,
+                                    const double time, const VectorType &u, const VectorType &v)
+  {
+    TimerOutput::Scope t(timer, "output");
+    DataOut<dim>       data_out;
+    data_out.attach_dof_handler(dof_handler);
+    const std::vector<DataComponentInterpretation::DataComponentInterpretation> vec(
+      dim, DataComponentInterpretation::component_is_part_of_vector);
+    data_out.add_data_vector(u, std::vector<std::string>(dim, "displacement"),
+                             DataOut<dim>::type_dof_data, vec);
+    data_out.add_data_vector(v, std::vector<std::string>(dim, "velocity"),
+                             DataOut<dim>::type_dof_data, vec);
+
+    // Cell averages of stress, strain and internal variables.
+    const char *names2[] = {"xx", "xy", "xz", "yx", "yy", "yz", "zx", "zy", "zz"};
+    const unsigned int n_active = triangulation.n_active_cells();
+    std::vector<std::pair<unsigned int, unsigned int>> comps;
+    for (unsigned int i = 0; i < dim; ++i)
+      for (unsigned int j = i; j < dim; ++j)
+        comps.emplace_back(i, j);
+    const unsigned int n_state = material->n_state_variables();
+    std::vector<Vector<float>> stress(comps.size(), Vector<float>(n_active)),
+      strain(comps.size(), Vector<float>(n_active)), state(n_state, Vector<float>(n_active));
+    Vector<float> rank(n_active), mises(n_active);
+    const float   my_rank = Utilities::MPI::this_mpi_process(comm);
+    for (unsigned int ci = 0; ci < cells.size(); ++ci)
+      {
+        const unsigned int idx = cell_iterators[ci]->active_cell_index();
+        rank(idx)              = my_rank;
+        SymmetricTensor<2, dim> s_avg;
+        for (const auto *p : cells[ci].points)
+          {
+            s_avg += p->stress / double(n_q);
+            for (unsigned int k = 0; k < comps.size(); ++k)
+              {
+                stress[k](idx) += p->stress[comps[k].first][comps[k].second] / n_q;
+                strain[k](idx) += p->strain[comps[k].first][comps[k].second] / n_q;
+              }
+            for (unsigned int s = 0; s < n_state; ++s)
+              state[s](idx) += p->state[s] / n_q;
+          }
+        const auto dev = deviator(s_avg);
+        mises(idx)     = std::sqrt(1.5 * (dev * dev));
+      }
+    for (unsigned int k = 0; k < comps.size(); ++k)
+      {
+        const std::string n = names2[comps[k].first * 3 + comps[k].second];
+        data_out.add_data_vector(stress[k], "stress_" + n, DataOut<dim>::type_cell_data);
+        data_out.add_data_vector(strain[k], "strain_" + n, DataOut<dim>::type_cell_data);
+      }
+    data_out.add_data_vector(mises, "von_mises", DataOut<dim>::type_cell_data);
+    data_out.add_data_vector(rank, "mpi_rank", DataOut<dim>::type_cell_data);
+    const auto state_names = material->state_variable_names();
+    for (unsigned int s = 0; s < n_state; ++s)
+      data_out.add_data_vector(state[s], state_names[s], DataOut<dim>::type_cell_data);
+    data_out.build_patches();
+    const std::string pvtu =
+      data_out.write_vtu_with_pvtu_record(directory + "/", "solution", frame, comm, 4, 0);
+    pvd_records.emplace_back(time, pvtu);
+    if (Utilities::MPI::this_mpi_process(comm) == 0)
+      {
+        std::ofstream pvd(directory + "/solution.pvd");
+        DataOutBase::write_pvd_record(pvd, pvd_records);
+      }
+  }
+
+  template class SolidProblem<2>;
+  template class SolidProblem<3>;
+} // namespace fracas
