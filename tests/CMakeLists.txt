@@ -13,6 +13,15 @@ function(fracas_add_unit_test name source)
   set_tests_properties(${name} PROPERTIES LABELS "${labels}")
 endfunction()
 
+# fracas_add_script_test(name script labels): a Python test that runs build/fracas
+# (see tests/fracas_test.py).
+function(fracas_add_script_test name script labels)
+  add_test(NAME ${name}
+    COMMAND ${FRACAS_PYTHON} ${script} $<TARGET_FILE:fracas> ${CMAKE_CURRENT_BINARY_DIR}/${name}
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT 900)
+endfunction()
+
 set(FRACAS_MPIEXEC ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe)
 
 file(GLOB FRACAS_TEST_AREAS LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)

@@ -34,8 +34,10 @@ namespace fracas
       prm.leave_subsection();
     }
 
-    void declare_all(ParameterHandler &prm)
-    {
+  } // namespace
+
+  void declare_parameters(ParameterHandler &prm)
+  {
       prm.declare_entry("Dimension", "2", Patterns::Integer(2, 3), "Spatial dimension.");
       prm.declare_entry("Plane condition", "auto",
                         Patterns::Selection("auto|plane strain|plane stress"),
@@ -61,6 +63,8 @@ namespace fracas
       prm.leave_subsection();
     }
 
+  namespace
+  {
     /** The message of a deal.II exception without its file/line/backtrace decoration. */
     std::string clean_message(const ExceptionBase &e)
     {
@@ -168,7 +172,7 @@ namespace fracas
       }
 
     ParameterHandler prm;
-    declare_all(prm);
+    declare_parameters(prm);
     if (print_parameters)
       {
         if (root)

@@ -50,13 +50,8 @@ namespace fracas
       : name(name)
     {}
 
-    void parse_parameters(ParameterHandler &prm) override
-    {
-      r2.scene = MeshSceneRegistry<2>::instance().create(name, "Scene/Model name");
-      r3.scene = MeshSceneRegistry<3>::instance().create(name, "Scene/Model name");
-      r2.scene->parse_parameters(prm);
-      r3.scene->parse_parameters(prm);
-    }
+    /** The scene's own parameters are parsed in check_consistency, once Dimension is known. */
+    void parse_parameters(ParameterHandler &) override {}
 
     void check_consistency(const RunContext &ctx) const override
     {
@@ -89,6 +84,12 @@ namespace fracas
     void setup(Run<d> &r, const RunContext &ctx) const
     {
       ParameterHandler &prm = *ctx.prm;
+      r.scene = MeshSceneRegistry<d>::instance().create(name, "Scene/Model name");
+      prm.enter_subsection("Scene");
+      prm.enter_subsection(MeshSceneRegistry<d>::subsection_name(name));
+      r.scene->parse_parameters(prm);
+      prm.leave_subsection();
+      prm.leave_subsection();
       prm.enter_subsection("Output");
       output.directory         = ctx.output_directory;
       output.vtu_frames        = prm.get_integer("VTU frames");
@@ -127,6 +128,7 @@ namespace fracas
       s.set("time_step_critical", P.critical_time_step());
       s.set("time_step_critical_h_over_cd", P.critical_time_step_estimate());
       s.set("min_element_size", P.min_element_size);
+      s.set("dilatational_wave_speed", P.wave_speed);
       if (P.mass_scaling_dt > 0)
         s.set("added_mass_fraction", P.added_mass_fraction);
       try

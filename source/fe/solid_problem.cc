@@ -9,8 +9,6 @@
 #include <fracas/fe/solid_problem.h>
 #include <fracas/material/elasticity.h>
 
-#include <Eigen/Dense>
-
 #include <fstream>
 #include <limits>
 
@@ -76,12 +74,12 @@ namespace fracas
     context.plane = plane;
     material->initialize(context);
 
+    scene.create_mesh(triangulation); // first: a missing mesh file is the error to report
     boundary_ids        = scene.boundary_names();
     boundary_conditions = parse_boundary_conditions(prm, boundary_ids, dim);
     for (const auto &bc : scene.scene_boundary_conditions())
       boundary_conditions.push_back(bc);
 
-    scene.create_mesh(triangulation);
     dof_handler.distribute_dofs(fe);
     owned_dofs = dof_handler.locally_owned_dofs();
     DoFTools::extract_locally_relevant_dofs(dof_handler, relevant_dofs);
@@ -122,8 +120,11 @@ namespace fracas
   template <int dim>
   void SolidProblem<dim>::setup_cells()
   {
-    const QGauss<dim> quadrature(one_point ? 1 : 2);
-    n_q = quadrature.size();
+    // Full: 2^dim Gauss points. One point: the Flanagan-Belytschko mean gradient
+    // b_iI = (1/V) int N_I,i dV with the exact volume V (integrated with 2^dim points), which
+    // passes the patch test on distorted hexahedra where the centroid gradient does not.
+    const QGauss<dim> quadrature(2);
+    n_q = one_point ? 1 : quadrature.size();
     n_v = GeometryInfo<dim>::vertices_per_cell;
     FEValues<dim> fe_values(fe, quadrature,
                             update_gradients | update_JxW_values | update_quadrature_points);
@@ -152,18 +153,22 @@ namespace fracas
           CellCache c;
           c.dofs.resize(fe.n_dofs_per_cell());
           cell->get_dof_indices(c.dofs);
-          c.grad.resize(n_q * n_v * dim);
-          c.JxW.resize(n_q);
-          for (unsigned int q = 0; q < n_q; ++q)
+          c.grad.assign(n_q * n_v * dim, 0.);
+          c.JxW.assign(n_q, 0.);
+          for (unsigned int p = 0; p < quadrature.size(); ++p)
             {
-              c.JxW[q] = fe_values.JxW(q);
+              const unsigned int q = one_point ? 0 : p;
+              c.JxW[q] += fe_values.JxW(p);
               for (unsigned int v = 0; v < n_v; ++v)
                 {
-                  const auto g = fe_values.shape_grad_component(fe.component_to_system_index(0, v), q, 0);
+                  const auto g = fe_values.shape_grad_component(fe.component_to_system_index(0, v), p, 0);
                   for (unsigned int d = 0; d < dim; ++d)
-                    c.grad[(q * n_v + v) * dim + d] = g[d];
+                    c.grad[(q * n_v + v) * dim + d] += one_point ? g[d] * fe_values.JxW(p) : g[d];
                 }
             }
+          if (one_point)
+            for (auto &g : c.grad)
+              g /= c.JxW[0];
           const double volume = cell->measure();
           c.element_size      = std::pow(volume, 1. / dim); // seed eq. (4.52): h_e
           min_element_size    = std::min(min_element_size, cell->minimum_vertex_distance());
@@ -381,64 +386,41 @@ namespace fracas
   template <int dim>
   void SolidProblem<dim>::compute_mass_and_time_step()
   {
-    // Element critical step: omega_max^2 = largest eigenvalue of M_e^-1/2 K_e M_e^-1/2 with
-    // the lumped (row-sum) mass and the undamaged elastic stiffness; dt_e = 2 / omega_max.
-    // The global critical step is bounded below by the smallest element value.
-    const auto         C     = material->elastic_stiffness();
-    const double       rho   = material->density();
+    // Critical step: dt_e = L_e / c_d with the dilatational wave speed c_d of the undamaged
+    // stiffness and the characteristic length L_e = area / longest edge (2D) or volume /
+    // largest face (3D); minimum over the cells. For squares and cubes L_e = h, and h / c_d
+    // is the stability limit of the lumped-mass Q1 mesh (checked by the stability tests: a
+    // uniform mesh runs at 0.9 and blows up at 1.1 times this step).
+    // Mass scaling raises the density of a cell whose dt_e is below the target by
+    // (target / dt_e)^2, so that its wave speed, and dt_e, reach the target.
+    const double       rho = material->density();
+    const double       c_d = dilatational_wave_speed<dim>(material->elastic_stiffness(), rho);
     const QGauss<dim>  mass_quadrature(2);
     FEValues<dim>      fe_values(fe, mass_quadrature, update_values | update_JxW_values);
-    const unsigned int n     = n_v * dim;
     VectorType         mass(owned_dofs, comm);
     Vector<double>     local(fe.n_dofs_per_cell());
     double             dt_min = std::numeric_limits<double>::max(), added = 0, total = 0;
-    Eigen::MatrixXd    K(n, n);
     for (unsigned int ci = 0; ci < cells.size(); ++ci)
       {
-        const CellCache &c = cells[ci];
-        fe_values.reinit(cell_iterators[ci]);
+        const auto &cell = cell_iterators[ci];
+        fe_values.reinit(cell);
         std::vector<double> m(n_v, 0.);
         for (unsigned int q = 0; q < mass_quadrature.size(); ++q)
           for (unsigned int v = 0; v < n_v; ++v)
             m[v] += rho * fe_values.shape_value(fe.component_to_system_index(0, v), q) *
                     fe_values.JxW(q);
-        K.setZero();
-        for (unsigned int q = 0; q < n_q; ++q)
-          for (unsigned int a = 0; a < n_v; ++a)
-            for (unsigned int i = 0; i < dim; ++i)
-              for (unsigned int b = 0; b < n_v; ++b)
-                for (unsigned int k = 0; k < dim; ++k)
-                  {
-                    double s = 0;
-                    for (unsigned int j = 0; j < dim; ++j)
-                      for (unsigned int l = 0; l < dim; ++l)
-                        s += c.grad[(q * n_v + a) * dim + j] * C[i][j][k][l] *
-                             c.grad[(q * n_v + b) * dim + l];
-                    K(a * dim + i, b * dim + k) += s * c.JxW[q];
-                  }
-        if (one_point)
-          for (unsigned int al = 0; al < c.gamma.size() / n_v; ++al)
-            for (unsigned int a = 0; a < n_v; ++a)
-              for (unsigned int b = 0; b < n_v; ++b)
-                for (unsigned int i = 0; i < dim; ++i)
-                  K(a * dim + i, b * dim + i) +=
-                    c.hourglass_stiffness * c.gamma[al * n_v + a] * c.gamma[al * n_v + b];
-        for (unsigned int a = 0; a < n; ++a)
-          for (unsigned int b = 0; b < n; ++b)
-            K(a, b) /= std::sqrt(m[a / dim] * m[b / dim]);
-        const double omega2 =
-          Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(K, Eigen::EigenvaluesOnly)
-            .eigenvalues()
-            .maxCoeff();
-        double dt_e   = 2. / std::sqrt(omega2);
-        double factor = 1.;
+        double largest = 0;
+        for (const unsigned int f : cell->face_indices())
+          largest = std::max(largest, cell->face(f)->measure());
+        const double L_e    = cell->measure() / largest;
+        double       dt_e   = L_e / c_d;
+        double       factor = 1.;
         if (mass_scaling_dt > 0 && dt_e < mass_scaling_dt)
           {
             factor = (mass_scaling_dt / dt_e) * (mass_scaling_dt / dt_e);
             dt_e   = mass_scaling_dt;
           }
         dt_min = std::min(dt_min, dt_e);
-        local  = 0;
         for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i)
           local(i) = factor * m[dof_vertex[i]];
         for (unsigned int v = 0; v < n_v; ++v)
@@ -446,14 +428,15 @@ namespace fracas
             total += m[v];
             added += (factor - 1.) * m[v];
           }
-        mass.add(c.dofs, local);
+        mass.add(cells[ci].dofs, local);
       }
     mass.compress(VectorOperation::add);
     lumped_mass         = mass;
     dt_critical         = Utilities::MPI::min(dt_min, comm);
     added_mass_fraction = Utilities::MPI::sum(added, comm) /
                           std::max(Utilities::MPI::sum(total, comm), 1e-300);
-    dt_estimate = min_element_size / dilatational_wave_speed<dim>(C, rho);
+    wave_speed  = c_d;
+    dt_estimate = min_element_size / c_d;
   }
 
   template <int dim>

@@ -307,4 +307,4 @@ namespace fracas
 
 FRACAS_REGISTER_TIME_INTEGRATOR(fracas::ExplicitCentralDifference, "explicit central difference",
                                 "Explicit central-difference dynamics with lumped mass; stable "
-                                "step from the element eigenvalue bound.")
+                                "step L_e / c_d (minimum over the cells) times a safety factor.")

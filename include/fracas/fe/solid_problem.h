@@ -71,10 +71,19 @@ namespace fracas
     /** External (traction) force at time t into f (owned). */
     void external_force(double time, VectorType &f) const;
 
-    /** Minimum over cells of the element critical step 2/omega_max (lumped mass, undamaged
-        elastic stiffness), and the simple estimate h_min / c_d. */
+    /** Minimum over cells of L_e / c_d (see compute_mass_and_time_step), and the cruder
+        h_min / c_d with the shortest edge of the mesh. */
     double critical_time_step() const { return dt_critical; }
     double critical_time_step_estimate() const { return dt_estimate; }
+
+    /** Visit every locally owned quadrature point with its cell's center and size h_e. */
+    void for_each_point(const std::function<void(const dealii::Point<dim> &center, double h_e,
+                                                 const QuadraturePointState<dim> &)> &f) const
+    {
+      for (const auto &c : cells)
+        for (const auto *p : c.points)
+          f(c.center, c.element_size, *p);
+    }
 
     /** Nodal values of a vector field at the owned dofs. */
     void interpolate_nodal(const std::function<dealii::Tensor<1, dim>(const dealii::Point<dim> &)> &field,
@@ -126,6 +135,7 @@ namespace fracas
     double                                           mass_scaling_dt = 0.;
     double                                           added_mass_fraction = 0.;
     double                                           min_element_size = 0.;
+    double                                           wave_speed = 0.; // c_d (m/s)
     PlaneCondition                                   plane = PlaneCondition::three_d;
     std::string                                      output_directory;
     dealii::ConditionalOStream                       pcout;

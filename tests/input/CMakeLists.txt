@@ -1,0 +1,1 @@
+fracas_add_script_test(input_bad_prm ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.py "input;fast")

@@ -1,0 +1,2 @@
+fracas_add_script_test(regression_wave_bar ${CMAKE_CURRENT_SOURCE_DIR}/wave_bar.py "regression;fast")
+fracas_add_script_test(regression_stability ${CMAKE_CURRENT_SOURCE_DIR}/stability.py "regression;fast")

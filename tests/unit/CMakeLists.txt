@@ -1,0 +1,2 @@
+fracas_add_unit_test(unit_patch_test patch_test.cc)
+fracas_add_unit_test(unit_parameters parameters.cc)
