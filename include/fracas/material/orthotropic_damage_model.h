@@ -1,0 +1,149 @@
+#pragma once
+// The stress update of the orthotropic damage model at one material point (seed Ch. 4,
+// §4.2.1, Box 4.1) with the unified regularization of §4.3 (eqs. 4.33-4.38, 4.45, 4.53).
+// Plain C++/Eigen, three-dimensional in Mandel notation; 2D problems embed their strain
+// (plane strain: eps_33 = 0; plane stress: see PlaneMode) and the plugin
+// (orthotropic_damage.h) reduces the result.
+//
+// State of one point (flat, StateIndex): the damage-surface radii ^d k'_# along the three
+// material axes (eq. 4.30; the point's own effective strain history, never shrinking), the
+// regularized strains x_# at which the laws are evaluated, the point's own softening strains
+// k_s# (eq. 4.34), the staggered-nonlocal hook (self weight and neighbours' share, see below),
+// the damage variables w_I..III of the current DCS, and stress, strain and work for the
+// energy bookkeeping.
+//
+// Staggered nonlocal hook (eq. 4.45, seed_notes item 5). With Regularization::staggered_nonlocal
+// the point reads two things from its *committed* state, which a mesh-level operator writes
+// before the step (the model never computes them):
+//   committed[nonlocal_self_weight]      = alpha*_II         (normalized weight of the point itself)
+//   committed[nonlocal_neighbour_share+#] = sum_{J != I} alpha*_IJ  committed_J[softening + #]
+// so that the regularized softening strain is <k_s#> = alpha*_II k_s#(current) + share_#, solved
+// consistently with the point's own current k_s# (effective_softening_strain.h). The defaults
+// (1, 0) are the local model; the values are copied into the updated state unchanged.
+#include <fracas/material/damage_law.h>
+#include <fracas/material/orthotropic_elasticity.h>
+#include <fracas/material/rescaling.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace fracas
+{
+  namespace damage
+  {
+    enum class Regularization
+    {
+      none,
+      rescaling,
+      staggered_nonlocal
+    };
+
+    enum class EffectiveStrainMode
+    {
+      /** eq. 4.17: kappa'_ij = D'_ij eps'_ij, tension or compression weight by the sign of eps'_ii. */
+      weighted_components,
+      /** kappa' = sum_a d(lambda_a) lambda_a n_a (x) n_a over the principal strains of eps' (in 2D
+          the in-plane ones), d = tension weight D'_11 for lambda >= 0, else compression D'_11. */
+      principal_strains
+    };
+
+    enum class PlaneMode
+    {
+      three_d,
+      plane_strain,
+      /** sigma_33 = 0 by static condensation of the damaged stiffness; eps_33 does not enter the
+          effective strain (it is not a kinematic unknown of the 2D problem). */
+      plane_stress
+    };
+
+    struct OrthotropicDamageParameters
+    {
+      double          density = 1.;
+      Eigen::Vector3d young{1., 1., 1.};           ///< E1, E2, E3 (Pa)
+      Eigen::Vector3d poisson{0., 0., 0.};         ///< nu12, nu13, nu23
+      Eigen::Vector3d shear{0.5, 0.5, 0.5};        ///< G23, G13, G12 (Pa)
+      Eigen::Matrix3d axes = Eigen::Matrix3d::Identity(); ///< columns: MCS axes e'_i in the GCS
+      EffectiveStrainMode effective_strain = EffectiveStrainMode::weighted_components;
+      Eigen::Vector3d tension_weights{1., 1., 1.};     ///< D'_11, D'_22, D'_33 for eps'_ii >= 0
+      Eigen::Vector3d compression_weights{1., 1., 1.}; ///< D'_11, D'_22, D'_33 for eps'_ii < 0
+      Eigen::Vector3d shear_weights{1., 1., 1.};       ///< D'_23, D'_13, D'_12
+      Eigen::Vector3d onset{1e-4, 1e-4, 1e-4};         ///< ^0 k'_#, eq. 4.23
+      Eigen::Vector3d failure{1e-3, 1e-3, 1e-3};       ///< ^1 k'_#, eq. 4.24
+      std::shared_ptr<const DamageLaw> law = std::make_shared<BilinearDamageLaw>();
+      bool             isotropic          = false; ///< Remarks 1, 2 (axis-1 onset and failure)
+      Regularization   regularization     = Regularization::none;
+      double           reference_element_size = 1.; ///< h_ref (m), eq. 4.52
+      double           erosion_threshold  = 0.95;
+    };
+
+    class OrthotropicDamageModel
+    {
+    public:
+      enum StateIndex : unsigned int
+      {
+        radius                 = 0,  // 3
+        regularized            = 3,  // 3
+        softening              = 6,  // 3
+        nonlocal_self_weight   = 9,  // 1
+        nonlocal_neighbour_share = 10, // 3
+        damage_variable        = 13, // 3
+        stress                 = 16, // 6 (Mandel, GCS)
+        strain                 = 22, // 6 (Mandel, GCS)
+        work                   = 28, // 1: int sigma : d eps (trapezoidal)
+        n_state                = 29
+      };
+      static std::vector<std::string> state_names();
+
+      struct Result
+      {
+        Vector6 stress;    ///< Mandel, GCS
+        Matrix6 stiffness; ///< damaged secant stiffness in the GCS (plane stress: condensed)
+        double  stored_energy     = 0.; ///< 1/2 sigma : eps
+        double  dissipated_energy = 0.; ///< work - stored
+      };
+
+      OrthotropicDamageModel(const OrthotropicDamageParameters &p, PlaneMode plane);
+
+      const OrthotropicDamageParameters &parameters() const { return prm; }
+
+      void initialize_state(double *state) const;
+
+      /** Box 4.1 for the strain eps (GCS) from the committed state; writes the updated state. */
+      Result update(const Eigen::Matrix3d &eps, const double *committed, double *state,
+                    double element_size) const;
+
+      /** Undamaged stiffness in the GCS (plane stress: condensed). */
+      Matrix6 elastic_stiffness() const;
+
+      /** Some axis' regularized strain x_# has reached threshold x failure strain. */
+      bool point_failed(const double *state) const;
+
+      /** Largest element size (exclusive) the rescaled laws admit (infinite without rescaling). */
+      double largest_admissible_element_size() const;
+
+      /** Effective strain kappa' in the MCS from eps' in the MCS (eq. 4.17, or principal mode). */
+      Eigen::Matrix3d effective_strain(const Eigen::Matrix3d &eps_mcs) const;
+
+      /** Principal directions (columns, MCS) and values of a symmetric tensor; in 2D the
+          out-of-plane axis stays e'_3. */
+      void principal(const Eigen::Matrix3d &k, Eigen::Matrix3d &Q, Eigen::Vector3d &values) const;
+
+      /** Radius of the ellipsoid with semi-axes r along unit direction q (MCS), eqs. 4.26, 4.32. */
+      static double surface_radius(const Eigen::Vector3d &r, const Eigen::Vector3d &q);
+
+      /** Expand radii r so that the trial vector k q lies on the surface (eqs. 4.27-4.31).
+          Returns the scaling factor s* (0 if inside). */
+      static double expand_surface(Eigen::Vector3d &r, double k, const Eigen::Vector3d &q);
+
+    private:
+      Matrix6 reduce(const Matrix6 &C) const;
+
+      OrthotropicDamageParameters prm;
+      PlaneMode                   plane;
+      Matrix6                     L_mcs, L_gcs;
+      RescalingOperator           rescaler;
+      double                      h_max;
+    };
+  } // namespace damage
+} // namespace fracas

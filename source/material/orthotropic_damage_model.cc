@@ -1,0 +1,327 @@
+// Stress update of the orthotropic damage model, seed Box 4.1, with the unified regularization
+// of seed §4.3 (see orthotropic_damage_model.h and effective_softening_strain.h).
+#include <fracas/material/effective_softening_strain.h>
+#include <fracas/material/orthotropic_damage_model.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include <fracas/core/input_error.h>
+
+namespace fracas
+{
+  namespace damage
+  {
+    std::vector<std::string> OrthotropicDamageModel::state_names()
+    {
+      std::vector<std::string> n;
+      for (const char *s : {"damage surface radius 1", "damage surface radius 2", "damage surface radius 3",
+                            "regularized effective strain 1", "regularized effective strain 2",
+                            "regularized effective strain 3", "softening strain 1", "softening strain 2",
+                            "softening strain 3", "nonlocal self weight", "nonlocal neighbour share 1",
+                            "nonlocal neighbour share 2", "nonlocal neighbour share 3", "damage I",
+                            "damage II", "damage III"})
+        n.emplace_back(s);
+      for (unsigned int k = 0; k < 6; ++k)
+        n.push_back("stress mandel " + std::to_string(k));
+      for (unsigned int k = 0; k < 6; ++k)
+        n.push_back("strain mandel " + std::to_string(k));
+      n.emplace_back("work density");
+      return n;
+    }
+
+    OrthotropicDamageModel::OrthotropicDamageModel(const OrthotropicDamageParameters &p,
+                                                   const PlaneMode                    plane_mode)
+      : prm(p)
+      , plane(plane_mode)
+      , L_mcs(orthotropic_stiffness_mandel(p.young, p.poisson, p.shear))
+      , rescaler(p.regularization == Regularization::rescaling ? p.reference_element_size : 1.)
+    {
+      const Eigen::Matrix3d QtQ = prm.axes.transpose() * prm.axes;
+      if (!QtQ.isApprox(Eigen::Matrix3d::Identity(), 1e-12))
+        throw std::invalid_argument("material axes are not orthonormal");
+      // eq. 4.11: the stiffness in the GCS from the MCS, L = T^T L' T with T the MCS change of basis.
+      const Matrix6 T = mandel_change_of_basis(prm.axes);
+      L_gcs           = T.transpose() * L_mcs * T;
+      h_max           = std::numeric_limits<double>::infinity();
+      if (prm.regularization == Regularization::rescaling)
+        for (unsigned int i = 0; i < (prm.isotropic ? 1u : 3u); ++i)
+          h_max = std::min(h_max, rescaler.largest_admissible_element_size(*prm.law, prm.onset[i],
+                                                                           prm.failure[i]));
+    }
+
+    void OrthotropicDamageModel::initialize_state(double *s) const
+    {
+      std::fill(s, s + n_state, 0.);
+      for (unsigned int i = 0; i < 3; ++i)
+        {
+          const double r0      = prm.isotropic ? prm.onset[0] : prm.onset[i];
+          s[radius + i]        = r0; // the damage surface starts at the onset surface (§4.2.1)
+          s[regularized + i]   = r0;
+        }
+      s[nonlocal_self_weight] = 1.;
+    }
+
+    Matrix6 OrthotropicDamageModel::reduce(const Matrix6 &C) const
+    {
+      if (plane != PlaneMode::plane_stress)
+        return C;
+      // sigma_33 = 0: condense the 33 row and column; 13 and 23 decouple from the in-plane
+      // components because the MCS and the DCS share e_3 in 2D.
+      Matrix6 R = Matrix6::Zero();
+      const int idx[3] = {0, 1, 5};
+      for (const int a : idx)
+        for (const int b : idx)
+          R(a, b) = C(2, 2) > 0. ? C(a, b) - C(a, 2) * C(2, b) / C(2, 2) : C(a, b);
+      return R;
+    }
+
+    Matrix6 OrthotropicDamageModel::elastic_stiffness() const { return reduce(L_gcs); }
+
+    bool OrthotropicDamageModel::point_failed(const double *s) const
+    {
+      for (unsigned int i = 0; i < (prm.isotropic ? 1u : 3u); ++i)
+        if (s[regularized + i] >= prm.erosion_threshold * prm.failure[i])
+          return true;
+      return false;
+    }
+
+    double OrthotropicDamageModel::largest_admissible_element_size() const { return h_max; }
+
+    Eigen::Matrix3d OrthotropicDamageModel::effective_strain(const Eigen::Matrix3d &e) const
+    {
+      Eigen::Matrix3d k = Eigen::Matrix3d::Zero();
+      if (prm.effective_strain == EffectiveStrainMode::weighted_components)
+        {
+          // eq. 4.17, diagonal weights; tension/compression weights for the normal components.
+          for (int i = 0; i < 3; ++i)
+            k(i, i) = (e(i, i) >= 0. ? prm.tension_weights[i] : prm.compression_weights[i]) * e(i, i);
+          k(1, 2) = k(2, 1) = prm.shear_weights[0] * e(1, 2);
+          k(0, 2) = k(2, 0) = prm.shear_weights[1] * e(0, 2);
+          k(0, 1) = k(1, 0) = prm.shear_weights[2] * e(0, 1);
+        }
+      else
+        {
+          Eigen::Matrix3d Q;
+          Eigen::Vector3d l;
+          principal(e, Q, l);
+          for (int a = 0; a < 3; ++a)
+            {
+              const double d = l[a] >= 0. ? prm.tension_weights[0] : prm.compression_weights[0];
+              k += d * l[a] * Q.col(a) * Q.col(a).transpose();
+            }
+        }
+      return k;
+    }
+
+    void OrthotropicDamageModel::principal(const Eigen::Matrix3d &k, Eigen::Matrix3d &Q,
+                                           Eigen::Vector3d &values) const
+    {
+      if (plane != PlaneMode::three_d)
+        {
+          // In-plane eigenproblem in closed form; e'_3 stays a principal axis.
+          const double t = 0.5 * std::atan2(2. * k(0, 1), k(0, 0) - k(1, 1));
+          const double c = std::cos(t), s = std::sin(t);
+          Q << c, -s, 0., s, c, 0., 0., 0., 1.;
+          values[0] = c * c * k(0, 0) + 2. * c * s * k(0, 1) + s * s * k(1, 1);
+          values[1] = s * s * k(0, 0) - 2. * c * s * k(0, 1) + c * c * k(1, 1);
+          values[2] = k(2, 2);
+          return;
+        }
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(k);
+      Q      = es.eigenvectors();
+      values = es.eigenvalues();
+    }
+
+    double OrthotropicDamageModel::surface_radius(const Eigen::Vector3d &r, const Eigen::Vector3d &q)
+    {
+      double sum = 0.;
+      for (int i = 0; i < 3; ++i)
+        sum += q[i] * q[i] / (r[i] * r[i]);
+      return 1. / std::sqrt(sum);
+    }
+
+    double OrthotropicDamageModel::expand_surface(Eigen::Vector3d &r, const double k,
+                                                  const Eigen::Vector3d &q)
+    {
+      // eq. 4.27 / 4.29: is the trial vector k q outside the current surface?
+      Eigen::Vector3d x2, aq;
+      double          f = -1.;
+      for (int i = 0; i < 3; ++i)
+        {
+          x2[i] = k * k * q[i] * q[i];
+          aq[i] = std::abs(q[i]);
+          f += x2[i] / (r[i] * r[i]);
+        }
+      if (!(f > 0.))
+        return 0.;
+      // eq. 4.31 by Newton's method from s = 0; f(s) is convex and decreasing, so the iterates
+      // increase monotonically to the root.
+      double s = 0.;
+      for (int it = 0; it < 100; ++it)
+        {
+          double fs = -1., df = 0.;
+          for (int i = 0; i < 3; ++i)
+            {
+              const double g = 1. + s * aq[i];
+              fs += x2[i] / (r[i] * r[i] * g * g);
+              df -= 2. * x2[i] * aq[i] / (r[i] * r[i] * g * g * g);
+            }
+          const double ds = -fs / df;
+          s += ds;
+          if (std::abs(ds) <= 1e-15 * (1. + s))
+            break;
+        }
+      // eq. 4.30: ^d k'_# := (1 + s* |Q'_#*|) ^d k'_#; the surface never shrinks.
+      for (int i = 0; i < 3; ++i)
+        r[i] *= std::max(1., 1. + s * aq[i]);
+      return s;
+    }
+
+    OrthotropicDamageModel::Result OrthotropicDamageModel::update(const Eigen::Matrix3d &eps,
+                                                                  const double          *committed,
+                                                                  double                *state,
+                                                                  const double element_size) const
+    {
+      std::copy(committed, committed + n_state, state);
+
+      // Box 4.1 step 1: strain in the MCS, eps'_ij = Q'_ki Q'_lj eps_kl.
+      const Eigen::Matrix3d eps_m = prm.axes.transpose() * eps * prm.axes;
+      // Step 2: effective strain (eq. 4.17).
+      const Eigen::Matrix3d kap = effective_strain(eps_m);
+      // Step 3: principal directions (DCS, eq. 4.18) and trial principal effective strains.
+      Eigen::Matrix3d Qt;
+      Eigen::Vector3d k_tr;
+      principal(kap, Qt, k_tr);
+
+      // Steps 4-6: damage surface (eqs. 4.27-4.31), or the sphere of Remark 2.
+      Eigen::Vector3d rho(committed[radius], committed[radius + 1], committed[radius + 2]);
+      if (prm.isotropic)
+        rho.setConstant(std::max(rho[0], k_tr.cwiseAbs().maxCoeff()));
+      else
+        for (int s = 0; s < 3; ++s)
+          expand_surface(rho, k_tr[s], Qt.col(s));
+
+      // The regularization operator ]k_s[ = a k_s + c (eqs. 4.38, 4.45, 4.53).
+      double          a = 1.;
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      if (prm.regularization == Regularization::rescaling)
+        {
+          if (!(element_size > 0.) || !std::isfinite(element_size))
+            throw std::invalid_argument("orthotropic damage with rescaling needs a positive element size");
+          if (!(element_size < h_max))
+            {
+              std::ostringstream m;
+              m << "an element of size h_e = " << element_size
+                << " m is too large for the rescaled damage law: it would snap back. The largest "
+                   "admissible element size is "
+                << h_max << " m (h_ref (1 + E/|E_t|max), seed eq. 4.53); refine the mesh or "
+                << "lower the reference element size.";
+              throw InputError("Material model/Orthotropic damage/Reference element size", m.str());
+            }
+          a = rescaler.factor(element_size);
+        }
+      else if (prm.regularization == Regularization::staggered_nonlocal)
+        {
+          a = committed[nonlocal_self_weight];
+          for (int i = 0; i < 3; ++i)
+            c[i] = committed[nonlocal_neighbour_share + i];
+        }
+
+      // Effective softening strain per material axis (eqs. 4.34-4.38).
+      const unsigned int n_axes = prm.isotropic ? 1 : 3;
+      Eigen::Vector3d    x, kh;
+      for (unsigned int i = 0; i < n_axes; ++i)
+        {
+          const SofteningSplit sp =
+            split_effective_strain(*prm.law, rho[i], prm.onset[i], prm.failure[i], a, c[i]);
+          x[i]                    = sp.regularized;
+          kh[i]                   = sp.hardening;
+          state[softening + i]    = sp.softening;
+        }
+      if (prm.isotropic)
+        {
+          x.setConstant(x[0]);
+          kh.setConstant(kh[0]);
+          for (int i = 1; i < 3; ++i)
+            state[softening + i] = state[softening];
+        }
+      for (int i = 0; i < 3; ++i)
+        {
+          state[radius + i]      = rho[i];
+          state[regularized + i] = x[i];
+        }
+
+      // Damage variables w_# in the DCS (eqs. 4.19-4.22 at the principal effective strains on the
+      // surface, eqs. 4.26 and 4.32).
+      Eigen::Vector3d w;
+      if (prm.isotropic)
+        w.setConstant(prm.regularization == Regularization::none ?
+                        prm.law->damage(rho[0], prm.onset[0], prm.failure[0]) :
+                        1. - kh[0] / rho[0]);
+      else
+        for (int d = 0; d < 3; ++d)
+          {
+            const Eigen::Vector3d q   = Qt.col(d);
+            const double          own = surface_radius(rho, q);         // eq. 4.32
+            const double          k0  = surface_radius(prm.onset, q);   // eq. 4.26, m = 0
+            const double          k1  = surface_radius(prm.failure, q); // eq. 4.26, m = 1
+            if (prm.regularization == Regularization::none)
+              w[d] = prm.law->damage(own, k0, k1);
+            else
+              {
+                // The regularized surface (radii x) gives the strain of the law along q; the
+                // point's stress is that of the law there, E k_h, on its own strain `own`.
+                const double reg = surface_radius(x, q);
+                w[d]             = 1. - std::min(own, k0 * prm.law->peak_ratio(reg, k0, k1)) / own;
+              }
+            w[d] = std::min(1., std::max(0., w[d]));
+          }
+      for (int d = 0; d < 3; ++d)
+        state[damage_variable + d] = w[d];
+
+      Result r;
+      if (prm.isotropic)
+        r.stiffness = reduce((1. - w[0]) * L_gcs); // Remark 1: (1 - w) L
+      else
+        {
+          // eq. 4.13 (seed_notes item 1): Chow-Wang damage effect tensor in the DCS.
+          Vector6 Wd;
+          const Eigen::Vector3d m = (Eigen::Vector3d::Ones() - w).cwiseMax(0.);
+          Wd << std::sqrt(m[0]), std::sqrt(m[1]), std::sqrt(m[2]), std::sqrt(std::sqrt(m[1] * m[2])),
+            std::sqrt(std::sqrt(m[2] * m[0])), std::sqrt(std::sqrt(m[0] * m[1]));
+          // eq. 4.16 in the DCS, rotated back to the GCS (eq. 4.11): P maps GCS components to
+          // DCS components, the DCS axes being Q' Q~ in the GCS.
+          const Matrix6 P  = mandel_change_of_basis(prm.axes * Qt);
+          const Matrix6 Ld = P * L_gcs * P.transpose();
+          r.stiffness      = reduce(P.transpose() * (Wd.asDiagonal() * Ld * Wd.asDiagonal()) * P);
+        }
+
+      // Stress; energy bookkeeping by the trapezoidal rule on the work.
+      Eigen::Matrix3d e = eps;
+      if (plane == PlaneMode::plane_stress)
+        e(2, 2) = 0.; // sigma_33 = 0: the condensed stiffness acts on the in-plane strain only
+      const Vector6 em = to_mandel(e);
+      r.stress         = r.stiffness * em;
+      Vector6 s_old, e_old;
+      for (int k = 0; k < 6; ++k)
+        {
+          s_old[k] = committed[stress + k];
+          e_old[k] = committed[strain + k];
+        }
+      const double W       = committed[work] + 0.5 * (s_old + r.stress).dot(em - e_old);
+      r.stored_energy      = 0.5 * r.stress.dot(em);
+      r.dissipated_energy  = W - r.stored_energy;
+      for (int k = 0; k < 6; ++k)
+        {
+          state[stress + k] = r.stress[k];
+          state[strain + k] = em[k];
+        }
+      state[work] = W;
+      return r;
+    }
+  } // namespace damage
+} // namespace fracas
