@@ -122,6 +122,11 @@ namespace fracas
     prm.declare_entry("Reference element size", "1e-3", Double(0.),
                       "h_ref (m): element size the damage law was calibrated on (seed eq. 4.52); "
                       "used by 'rescaling'.");
+    prm.declare_entry("Tangent", "secant", Selection("secant|numerical consistent"),
+                      "Tangent for implicit solvers: 'secant' (the damaged stiffness W W L of eq. "
+                      "4.16, consistent only while undamaged or with isotropic damage inside the "
+                      "surface) or 'numerical consistent' (central differences of the whole update "
+                      "from the committed state: 7 updates per point in 2D, 13 in 3D).");
     prm.declare_entry("Erosion threshold", "0.95", Double(0., 1.),
                       "A point has failed when the regularized effective strain along some "
                       "material axis reaches this fraction of its failure strain (dimensionless).");
@@ -219,6 +224,7 @@ namespace fracas
     if (p.regularization == damage::Regularization::rescaling)
       require(p.reference_element_size > 0., path + "Reference element size",
               "must be positive with rescaling");
+    p.numerical_tangent = prm.get("Tangent") == "numerical consistent";
     p.erosion_threshold = prm.get_double("Erosion threshold");
     require(p.erosion_threshold > 0., path + "Erosion threshold", "must be positive");
   }
@@ -284,7 +290,9 @@ namespace fracas
           throw NumericalFailure("orthotropic damage: non-finite stress", 0, in.time);
         out.stress[q] = mandel_to_tensor<dim>(r.stress);
         if (in.need_tangent)
-          out.tangent[q] = mandel_to_tensor<dim>(r.stiffness);
+          out.tangent[q] = mandel_to_tensor<dim>(
+            parameters.numerical_tangent ? m.numerical_tangent(eps, in.committed[q].data(), in.element_size) :
+                                           r.stiffness);
         out.stored_energy_density[q]     = r.stored_energy;
         out.dissipated_energy_density[q] = r.dissipated_energy;
       }
@@ -315,4 +323,6 @@ FRACAS_REGISTER_MATERIAL(fracas::OrthotropicDamage, "orthotropic damage",
                          "surface in the material axes, Chow-Wang damage tensor, bilinear or "
                          "piecewise-linear laws, regularization none/rescaling/staggered nonlocal "
                          "through the effective softening strain (eqs. 4.33-4.38). Tangent: damaged "
-                         "secant stiffness (consistent only in elastic loading and unloading).")
+                         "secant stiffness (consistent only while undamaged, or for isotropic damage "
+                         "inside the surface), or optionally a consistent tangent by central "
+                         "differences of the update.")

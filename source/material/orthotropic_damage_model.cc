@@ -91,6 +91,28 @@ namespace fracas
 
     double OrthotropicDamageModel::largest_admissible_element_size() const { return h_max; }
 
+    Matrix6 OrthotropicDamageModel::numerical_tangent(const Eigen::Matrix3d &eps,
+                                                      const double          *committed,
+                                                      const double           element_size) const
+    {
+      std::vector<double> scratch(n_state);
+      const Vector6       e0 = to_mandel(eps);
+      const double delta = 1e-7 * std::max(e0.norm(), prm.onset.minCoeff());
+      Matrix6      T     = Matrix6::Zero();
+      for (int k = 0; k < 6; ++k)
+        {
+          if (plane != PlaneMode::three_d && k != 0 && k != 1 && k != 5)
+            continue; // only in-plane strain components exist in 2D
+          Vector6 ep = e0, em = e0;
+          ep[k] += delta;
+          em[k] -= delta;
+          const Vector6 sp = update(from_mandel(ep), committed, scratch.data(), element_size).stress;
+          const Vector6 sm = update(from_mandel(em), committed, scratch.data(), element_size).stress;
+          T.col(k)         = (sp - sm) / (2. * delta);
+        }
+      return T;
+    }
+
     Eigen::Matrix3d OrthotropicDamageModel::effective_strain(const Eigen::Matrix3d &e) const
     {
       Eigen::Matrix3d k = Eigen::Matrix3d::Zero();

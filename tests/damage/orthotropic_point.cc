@@ -689,3 +689,82 @@ BOOST_AUTO_TEST_CASE(input_errors)
              p + "Piecewise linear law");
   BOOST_CHECK_THROW(make<2>("", PlaneCondition::three_d), InputError);
 }
+
+// The 'numerical consistent' tangent matches finite differences (of the plugin's evaluate, with
+// another step) on a softening branch, where the secant does not.
+BOOST_AUTO_TEST_CASE(numerical_consistent_tangent)
+{
+  for (const bool planar : {false, true})
+    {
+      const std::string s = ortho + "set Tangent = numerical consistent\n" +
+                            (planar ? "set Material axis angle = 25\n" : "set Material axis 1 = 1, 1, 0\nset Material axis 2 = 0, 0.3, 1\n");
+      double worst = 0., worst_secant = 0.;
+      if (planar)
+        {
+          auto     m = make<2>(s, PlaneCondition::plane_stress);
+          auto     ms = make<2>(ortho + "set Material axis angle = 25\n", PlaneCondition::plane_stress);
+          Point<2> p(*m), ps(*ms);
+          SymmetricTensor<2, 2> dir;
+          dir[0][0] = 1.;
+          dir[1][1] = 0.3;
+          dir[0][1] = 0.2;
+          for (int k = 1; k <= 20; ++k)
+            {
+              p.step((6e-4 * k / 20.) * dir);
+              ps.step((6e-4 * k / 20.) * dir);
+            }
+          const auto C = p.step(6e-4 * dir, 1., false).tangent[0];
+          const auto Cs = ps.step(6e-4 * dir, 1., false).tangent[0];
+          const double h = 6e-4 * 1e-6;
+          for (unsigned int k = 0; k < 2; ++k)
+            for (unsigned int l = k; l < 2; ++l)
+              {
+                SymmetricTensor<2, 2> d;
+                d[k][l] = h;
+                const auto sp = p.step(6e-4 * dir + d, 1., false).stress[0];
+                const auto sm = p.step(6e-4 * dir - d, 1., false).stress[0];
+                for (unsigned int i = 0; i < 2; ++i)
+                  for (unsigned int j = 0; j < 2; ++j)
+                    {
+                      const double fd = (sp[i][j] - sm[i][j]) / (2 * h) / (k == l ? 1. : 2.);
+                      worst = std::max(worst, std::abs(fd - C[i][j][k][l]) / C.norm());
+                      worst_secant = std::max(worst_secant, std::abs(fd - Cs[i][j][k][l]) / C.norm());
+                    }
+              }
+        }
+      else
+        {
+          auto     m = make<3>(s);
+          Point<3> p(*m);
+          SymmetricTensor<2, 3> dir;
+          dir[0][0] = 1.;
+          dir[1][1] = 0.3;
+          dir[2][2] = -0.2;
+          dir[0][1] = 0.2;
+          dir[1][2] = -0.1;
+          for (int k = 1; k <= 20; ++k)
+            p.step((6e-4 * k / 20.) * dir);
+          const auto   C = p.step(6e-4 * dir, 1., false).tangent[0];
+          const double h = 6e-4 * 1e-6;
+          for (unsigned int k = 0; k < 3; ++k)
+            for (unsigned int l = k; l < 3; ++l)
+              {
+                SymmetricTensor<2, 3> d;
+                d[k][l] = h;
+                const auto sp = p.step(6e-4 * dir + d, 1., false).stress[0];
+                const auto sm = p.step(6e-4 * dir - d, 1., false).stress[0];
+                for (unsigned int i = 0; i < 3; ++i)
+                  for (unsigned int j = 0; j < 3; ++j)
+                    worst = std::max(worst, std::abs((sp[i][j] - sm[i][j]) / (2 * h) / (k == l ? 1. : 2.) -
+                                                     C[i][j][k][l]) / C.norm());
+              }
+        }
+      std::cout << (planar ? "plane stress" : "3D") << " softening: |C_numerical - C_fd| / |C| = " << worst;
+      if (planar)
+        std::cout << ", secant: " << worst_secant;
+      std::cout << std::endl;
+      BOOST_TEST(worst <= 1e-5);
+      if (planar)
+        BOOST_TEST(worst_secant > 1e-2);
+    }
+}

@@ -2,9 +2,12 @@
 // Material plugin "orthotropic damage" (seed Ch. 4, Box 4.1, §4.3): the deal.II-facing wrapper
 // of damage::OrthotropicDamageModel. Parameters in "Material model/Orthotropic damage".
 //
-// Tangent: the damaged *secant* stiffness L~ = W W L rotated to the global frame (eq. 4.16).
-// It is the consistent tangent in elastic loading and in unloading/reloading inside the damage
-// surface, and not on a softening branch (there it omits dL~/d eps : eps).
+// Tangent ("Tangent" parameter). 'secant': the damaged stiffness L~ = W W L rotated to the
+// global frame (eq. 4.16). It is the consistent tangent only while the point is undamaged, and
+// for isotropic damage inside the surface; with orthotropic damage it is not consistent even
+// inside the surface, because a non-proportional strain change rotates the DCS (eq. 4.18) and
+// W with it, and on a softening branch it omits dL~/d eps : eps. 'numerical consistent':
+// central differences of the whole update (Box 4.1) from the committed state.
 #include <fracas/material/interface.h>
 #include <fracas/material/orthotropic_damage_model.h>
 

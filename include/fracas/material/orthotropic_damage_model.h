@@ -75,6 +75,9 @@ namespace fracas
       Regularization   regularization     = Regularization::none;
       double           reference_element_size = 1.; ///< h_ref (m), eq. 4.52
       double           erosion_threshold  = 0.95;
+      /** false: damaged secant stiffness; true: consistent tangent by central differences of
+          the whole update (Box 4.1) from the committed state. */
+      bool             numerical_tangent  = false;
     };
 
     class OrthotropicDamageModel
@@ -112,6 +115,11 @@ namespace fracas
       /** Box 4.1 for the strain eps (GCS) from the committed state; writes the updated state. */
       Result update(const Eigen::Matrix3d &eps, const double *committed, double *state,
                     double element_size) const;
+
+      /** d sigma / d eps (Mandel, GCS) by central differences of update() from the committed
+          state: the consistent tangent of the algorithm. 13 updates in 3D, 7 in 2D. */
+      Matrix6 numerical_tangent(const Eigen::Matrix3d &eps, const double *committed,
+                                double element_size) const;
 
       /** Undamaged stiffness in the GCS (plane stress: condensed). */
       Matrix6 elastic_stiffness() const;
