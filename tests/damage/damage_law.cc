@@ -90,3 +90,29 @@ BOOST_AUTO_TEST_CASE(rescaling_limit)
   BOOST_TEST(std::abs(op.factor(0.02) - 2.) < 1e-15);
   BOOST_CHECK_THROW(RescalingOperator(0.), std::invalid_argument);
 }
+
+#include <fracas/material/nonlocal_kernel.h>
+
+BOOST_AUTO_TEST_CASE(nonlocal_weights)
+{
+  const double R = 3e-3;
+  BOOST_TEST(bell_weight(0., R) == 1.);
+  BOOST_TEST(bell_weight(R, R) == 0.);
+  BOOST_TEST(bell_weight(1.1 * R, R) == 0.);
+  BOOST_TEST(std::abs(bell_weight(0.5 * R, R) - 0.5625) < 1e-15);
+  // A point near a boundary with neighbours on one side, and points beyond R.
+  const std::vector<double> d = {0., 1e-3, 2e-3, 2.9e-3, 3e-3, 4e-3};
+  const auto                w = normalized_weights(d, R);
+  double                    sum = 0.;
+  for (const double x : w)
+    sum += x;
+  BOOST_TEST(std::abs(sum - 1.) < 1e-15);
+  BOOST_TEST(w[4] == 0.);
+  BOOST_TEST(w[5] == 0.);
+  BOOST_TEST(w[0] > w[1]);
+  // eq. 4.45 through the hook: with equal values the nonlocal value is that value.
+  const std::vector<double> v = {7., 7., 7., 7., 7., 7.};
+  const auto                s = nonlocal_share(d, v, 0, R);
+  BOOST_TEST(std::abs(s.self_weight * 7. + s.share - 7.) < 1e-14);
+  BOOST_CHECK_THROW(normalized_weights({4e-3}, R), std::invalid_argument);
+}
