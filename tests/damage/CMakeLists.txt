@@ -1,3 +1,8 @@
 # Material-point tests of the orthotropic damage model (seed Ch. 4); the plugin lives in fracas_core.
 fracas_add_unit_test(damage_law damage_law.cc)
 fracas_add_unit_test(damage_orthotropic_point orthotropic_point.cc)
+
+# Not a test: writes the point-level rescaling study (scripts/damage_point_rescaling.py).
+add_executable(damage_point_curves damage_point_curves.cc)
+target_link_libraries(damage_point_curves fracas_core)
+deal_ii_setup_target(damage_point_curves)
