@@ -24,7 +24,8 @@ laws = sorted({r["law"] for r in curves})
 fig, axes = plt.subplots(1, len(laws), figsize=(6 * len(laws), 4.2))
 for ax, law in zip(axes, laws):
     for r in sorted({float(c["h_over_href"]) for c in curves if c["law"] == law}):
-        pts = [c for c in curves if c["law"] == law and c["method"] == "rescaling" and float(c["h_over_href"]) == r]
+        pts = [c for c in curves if c["law"] == law and c["method"] == "rescaling" and float(c["h_over_href"]) == r
+               and float(c["strain"]) > 0.]
         ax.plot([float(p["strain"]) for p in pts], [float(p["stress"]) / 1e6 for p in pts],
                 label="h_e/h_ref = %g" % r)
     ax.set_xscale("log")
