@@ -6,6 +6,7 @@
 
 #include <fracas/material/orthotropic_damage.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -91,6 +92,7 @@ int main(int argc, char **argv)
             // the element's own failure strain is failure / r with rescaling; ramp well past it
             const double top = 1.25 * (method == "rescaling" ? law.top / r : law.top);
             const int    n   = 20000;
+            int          last_bin = -2;
             for (int k = 0; k <= n; ++k)
               {
                 in.strain[0][0][0] = top * k / n;
@@ -98,9 +100,12 @@ int main(int argc, char **argv)
                 in.state[0]        = dealii::make_array_view(state);
                 m->evaluate(in, out);
                 committed = state;
-                if (k % 20 == 0)
+                // log-spaced samples for the plot (the energy uses every step)
+                const int bin = k == 0 ? -1 : static_cast<int>(std::floor(200. * std::log(double(k))));
+                if (bin != last_bin)
                   curves << '"' << law.name << "\"," << method << ',' << r << ',' << in.strain[0][0][0] << ','
                          << out.stress[0][0][0] << '\n';
+                last_bin = bin;
               }
             char line[200];
             std::snprintf(line, sizeof line, "%.4g,%.6g,%.10f", r, h_e, h_e * out.dissipated_energy_density[0] / Gf);
