@@ -54,5 +54,9 @@ with open(os.path.join(out, "damage_point_rescaling.md"), "w") as f:
             "With `none` "
             "it grows in proportion to h_e. Rescaled laws that would snap back (h_e >= h_ref (1 + E/|E_t|max); "
             "bilinear: h_ref k1/k0 = 10 h_ref) are refused and not listed.\n\n")
+    f.write("Stresses are under uniaxial *strain*, so the peak is C_1111 k0 with the constrained modulus "
+            "(7.2 MPa for the Table 4.1 constants), not the uniaxial-stress peak sigma0 = 6.5 MPa of Table 4.2; "
+            "the unit test `three_segment_law_uniaxial_stress` checks the Table 4.2 points in uniaxial stress. "
+            "Log strain axis: the straight segments of the laws look curved.\n\n")
     f.write("![stress-strain](damage_point_rescaling.png)\n")
 print("wrote results/damage_point_rescaling.{csv,png,md}")
