@@ -768,3 +768,42 @@ BOOST_AUTO_TEST_CASE(numerical_consistent_tangent)
         BOOST_TEST(worst_secant > 1e-2);
     }
 }
+
+// The committed material blocks of the replays parse and give the intended laws.
+BOOST_AUTO_TEST_CASE(replay_material_files)
+{
+  for (const std::string name : {"damage_four_point_bending_material", "damage_kalthoff_material"})
+    {
+      dealii::ParameterHandler prm;
+      prm.enter_subsection("Material model");
+      prm.enter_subsection("Orthotropic damage");
+      OrthotropicDamage<2>::declare_parameters(prm);
+      prm.leave_subsection();
+      prm.leave_subsection();
+      prm.parse_input(std::string(FRACAS_SOURCE_DIR) + "/prm/" + name + ".prm");
+      prm.enter_subsection("Material model");
+      prm.enter_subsection("Orthotropic damage");
+      OrthotropicDamage<2> m;
+      m.parse_parameters(prm);
+      prm.leave_subsection();
+      prm.leave_subsection();
+      MaterialContext ctx;
+      ctx.dim = 2;
+      const bool kalthoff = name == "damage_kalthoff_material";
+      ctx.plane = kalthoff ? PlaneCondition::plane_strain : PlaneCondition::plane_stress;
+      m.initialize(ctx);
+      const auto  &p = m.get_parameters();
+      const double E = p.young[0];
+      // G_f = h_ref x area under the uniaxial-stress law
+      const double Gf = p.reference_element_size * E * p.onset[0] * p.onset[0] * p.law->normalized_energy(p.onset[0], p.failure[0]);
+      std::printf("%s: G_f = %.6g J/m^2, largest admissible element %.4g m\n", name.c_str(), Gf,
+                  m.largest_admissible_element_size());
+      if (kalthoff)
+        {
+          BOOST_TEST(std::abs(Gf / 2.213e4 - 1.) < 1e-4);
+          BOOST_TEST(m.largest_admissible_element_size() > 3e-3);
+        }
+      else
+        BOOST_TEST(m.largest_admissible_element_size() > 2.5e-3); // the coarse beam mesh
+    }
+}
