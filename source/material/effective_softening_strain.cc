@@ -15,31 +15,52 @@ namespace fracas
       // eq. 4.35: strain on the unloading branch at the stress of the law at x, capped at rho.
       const auto hardening = [&](const double x) { return std::min(rho, k0 * law.peak_ratio(x, k0, k1)); };
       SofteningSplit s;
+      const double   h_peak = std::min(rho, k0); // k_h on the pre-peak part x <= k0
       if (a == 1.) // none, or a nonlocal point without neighbours' share: x = rho + c
         s.regularized = rho + c;
+      else if (k0 - (1. - a) * h_peak - a * rho - c >= 0.)
+        // g(k0) >= 0: the root lies before the peak, where k_h = min(rho, k0) is constant
+        // (the common case of an undamaged point).
+        s.regularized = (1. - a) * h_peak + a * rho + c;
       else
         {
           const auto g = [&](const double x) { return x - (1. - a) * hardening(x) - a * rho - c; };
           // Breakpoints of the piecewise-linear g: onset, the law's breakpoints, failure, and the
           // kink where k0 psi(x) drops below rho (only when rho < k0).
-          std::vector<double> b = {0., k0, k1};
+          // (a small stack buffer: this runs for every softening quadrature point)
+          const size_t        nb = law.breakpoints_xi().size() + 8;
+          double              buffer[32];
+          std::vector<double> heap;
+          double             *b = buffer;
+          if (nb > 32)
+            {
+              heap.resize(nb);
+              b = heap.data();
+            }
+          size_t n = 0;
+          b[n++]  = 0.;
+          b[n++]  = k0;
+          b[n++]  = k1;
           for (const double xi : law.breakpoints_xi())
-            b.push_back(k0 + xi * (k1 - k0));
+            b[n++] = k0 + xi * (k1 - k0);
           if (rho < k0)
             {
               const double r   = rho / k0;
               const auto  &X   = law.breakpoints_xi();
               const auto  &Phi = law.breakpoints_phi();
-              for (size_t j = 1; j < X.size(); ++j)
+              for (size_t j = 1; j < X.size() && n + 1 < nb; ++j)
                 if (Phi[j - 1] >= r && r >= Phi[j] && Phi[j - 1] > Phi[j])
-                  b.push_back(k0 + (k1 - k0) * (X[j - 1] + (Phi[j - 1] - r) / (Phi[j - 1] - Phi[j]) *
-                                                             (X[j] - X[j - 1])));
+                  {
+                    b[n++] = k0 + (k1 - k0) * (X[j - 1] + (Phi[j - 1] - r) / (Phi[j - 1] - Phi[j]) *
+                                                             (X[j] - X[j - 1]));
+                    break; // phi is non-increasing: one crossing
+                  }
             }
-          b.push_back(std::max(k1, a * rho + c) + k1); // g > 0 there
-          std::sort(b.begin(), b.end());
+          b[n++] = std::max(k1, a * rho + c) + k1; // g > 0 there
+          std::sort(b, b + n);
           double x_lo = b[0], g_lo = g(x_lo); // g(0) <= 0 for rho, c >= 0
-          s.regularized = b.back();
-          for (size_t k = 1; k < b.size(); ++k)
+          s.regularized = b[n - 1];
+          for (size_t k = 1; k < n; ++k)
             {
               const double g_hi = g(b[k]);
               if (g_hi >= 0.)

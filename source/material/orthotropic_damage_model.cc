@@ -46,6 +46,7 @@ namespace fracas
       // eq. 4.11: the stiffness in the GCS from the MCS, L = T^T L' T with T the MCS change of basis.
       const Matrix6 T = mandel_change_of_basis(prm.axes);
       L_gcs           = T.transpose() * L_mcs * T;
+      L_reduced       = reduce(L_gcs);
       h_max           = std::numeric_limits<double>::infinity();
       if (prm.regularization == Regularization::rescaling)
         for (unsigned int i = 0; i < (prm.isotropic ? 1u : 3u); ++i)
@@ -79,7 +80,7 @@ namespace fracas
       return R;
     }
 
-    Matrix6 OrthotropicDamageModel::elastic_stiffness() const { return reduce(L_gcs); }
+    Matrix6 OrthotropicDamageModel::elastic_stiffness() const { return L_reduced; }
 
     bool OrthotropicDamageModel::point_failed(const double *s) const
     {
@@ -306,7 +307,9 @@ namespace fracas
         state[damage_variable + d] = w[d];
 
       Result r;
-      if (prm.isotropic)
+      if (w[0] == 0. && w[1] == 0. && w[2] == 0.)
+        r.stiffness = L_reduced; // undamaged: no change of basis needed
+      else if (prm.isotropic)
         r.stiffness = reduce((1. - w[0]) * L_gcs); // Remark 1: (1 - w) L
       else
         {

@@ -7,3 +7,8 @@ add_executable(damage_point_curves damage_point_curves.cc)
 target_link_libraries(damage_point_curves fracas_core)
 deal_ii_setup_target(damage_point_curves)
 target_compile_definitions(damage_orthotropic_point PRIVATE FRACAS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Not a test: point-level cost of the update (results/damage_point_cost.md).
+add_executable(damage_point_cost damage_point_cost.cc)
+target_link_libraries(damage_point_cost fracas_core)
+deal_ii_setup_target(damage_point_cost)

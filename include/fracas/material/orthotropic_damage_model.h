@@ -149,7 +149,7 @@ namespace fracas
 
       OrthotropicDamageParameters prm;
       PlaneMode                   plane;
-      Matrix6                     L_mcs, L_gcs;
+      Matrix6                     L_mcs, L_gcs, L_reduced;
       RescalingOperator           rescaler;
       double                      h_max;
     };
