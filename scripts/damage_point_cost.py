@@ -28,11 +28,12 @@ with open(os.path.join(out, "damage_point_cost.md"), "w") as f:
         none = [float(r["qp_updates_per_s"]) for r in rows if r["state"] == state and r["method"] == "none"][0]
         for r in rows:
             if r["state"] == state:
-                f.write("| %s | %s | %.3g | %.2f |\n" % (state, r["method"], float(r["qp_updates_per_s"]),
+                f.write("| %s | %s | %.3g | %.3g |\n" % (state, r["method"], float(r["qp_updates_per_s"]),
                                                          none / float(r["qp_updates_per_s"])))
     f.write("\n'linear elastic (C:eps)' is a bare `SymmetricTensor<4,2> * SymmetricTensor<2,2>` on the same "
             "strains, with no material interface around it: a lower bound, not the lead's linear elastic "
             "material. The issue's targets (rescaling <= 1.3x, staggered nonlocal <= 2x the cost of `none`) are "
             "about whole finite-element steps on a 200x200 plate and need the solver; here `staggered nonlocal` "
-            "is only the point-level hook (the neighbours' share is precomputed), without the neighbour sums.\n")
+            "is only the point-level hook (self weight 0.3 and a neighbours' share written into the committed "
+            "state beforehand), without the neighbour sums a mesh-level operator adds.\n")
 print("wrote results/damage_point_cost.{csv,md}")

@@ -83,7 +83,17 @@ int main(int argc, char **argv)
       std::vector<std::vector<double>> state_v(cases.size(), std::vector<double>(ns * strain.size()));
       for (unsigned int c = 0; c < cases.size(); ++c)
         for (unsigned int k = 0; k < strain.size(); ++k)
-          cases[c].m->initialize_state(dealii::ArrayView<double>(committed[c].data() + k * ns, ns));
+          {
+            double *st = committed[c].data() + k * ns;
+            cases[c].m->initialize_state(dealii::ArrayView<double>(st, ns));
+            if (cases[c].name == "staggered nonlocal")
+              {
+                // as a mesh-level operator would leave it: alpha*_II and the neighbours' share
+                st[damage::OrthotropicDamageModel::nonlocal_self_weight] = 0.3;
+                for (unsigned int i = 0; i < 3; ++i)
+                  st[damage::OrthotropicDamageModel::nonlocal_neighbour_share + i] = 0.7 * 0.5 * amp;
+              }
+          }
       MaterialInputs<2>  in(n_q);
       MaterialOutputs<2> out(n_q);
       in.element_size = 0.005;
