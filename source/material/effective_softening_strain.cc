@@ -15,18 +15,17 @@ namespace fracas
       // eq. 4.35: strain on the unloading branch at the stress of the law at x, capped at rho.
       const auto hardening = [&](const double x) { return std::min(rho, k0 * law.peak_ratio(x, k0, k1)); };
       SofteningSplit s;
-      const double   h_peak = std::min(rho, k0); // k_h on the pre-peak part x <= k0
-      if (a == 1.) // none, or a nonlocal point without neighbours' share: x = rho + c
+      if (rho <= k0)
+        // The point's own surface has not left the onset surface along this axis: local law
+        // (seed §4.3: "adopt the local approach as long as there is no softening response").
+        s.regularized = rho;
+      else if (a == 1.) // none, or a nonlocal point with unit self weight: x = rho + c
         s.regularized = rho + c;
-      else if (k0 - (1. - a) * h_peak - a * rho - c >= 0.)
-        // g(k0) >= 0: the root lies before the peak, where k_h = min(rho, k0) is constant
-        // (the common case of an undamaged point).
-        s.regularized = (1. - a) * h_peak + a * rho + c;
-      else
+      else // rho > k0: g(k0) = a (k0 - rho) - c < 0, the root lies past the peak
         {
           const auto g = [&](const double x) { return x - (1. - a) * hardening(x) - a * rho - c; };
-          // Breakpoints of the piecewise-linear g: onset, the law's breakpoints, failure, and the
-          // kink where k0 psi(x) drops below rho (only when rho < k0).
+          // Breakpoints of the piecewise-linear g: onset, the law's breakpoints, failure (rho > k0
+          // here, so min(rho, k0 psi(x)) = k0 psi(x) has no other kink).
           // (a small stack buffer: this runs for every softening quadrature point)
           const size_t        nb = law.breakpoints_xi().size() + 8;
           double              buffer[32];
@@ -43,19 +42,6 @@ namespace fracas
           b[n++]  = k1;
           for (const double xi : law.breakpoints_xi())
             b[n++] = k0 + xi * (k1 - k0);
-          if (rho < k0)
-            {
-              const double r   = rho / k0;
-              const auto  &X   = law.breakpoints_xi();
-              const auto  &Phi = law.breakpoints_phi();
-              for (size_t j = 1; j < X.size() && n + 1 < nb; ++j)
-                if (Phi[j - 1] >= r && r >= Phi[j] && Phi[j - 1] > Phi[j])
-                  {
-                    b[n++] = k0 + (k1 - k0) * (X[j - 1] + (Phi[j - 1] - r) / (Phi[j - 1] - Phi[j]) *
-                                                             (X[j] - X[j - 1]));
-                    break; // phi is non-increasing: one crossing
-                  }
-            }
           b[n++] = std::max(k1, a * rho + c) + k1; // g > 0 there
           std::sort(b, b + n);
           double x_lo = b[0], g_lo = g(x_lo); // g(0) <= 0 for rho, c >= 0

@@ -70,15 +70,18 @@ BOOST_AUTO_TEST_CASE(softening_split_identities)
     for (const double c : {0., 2e-5})
       for (int i = 0; i <= 60; ++i)
         {
-          const double rho = k0 + 3e-3 * i / 60.;
+          const double rho = 0.5 * k0 + 3e-3 * i / 60.;
           const auto   s   = split_effective_strain(law, rho, k0, k1, a, c);
           // eq. 4.34 and eq. 4.38: rho = k_h + k_s, x = k_h + a k_s + c
           BOOST_TEST(std::abs(s.hardening + s.softening - rho) < 1e-18);
-          BOOST_TEST(std::abs(s.regularized - (s.hardening + a * s.softening + c)) < 1e-15);
+          if (rho > k0) // past the onset (below it the gate keeps the local law)
+            BOOST_TEST(std::abs(s.regularized - (s.hardening + a * s.softening + c)) < 1e-15);
           // eq. 4.35: k_h is the unloading-branch strain at the law's stress at x
           BOOST_TEST(std::abs(s.hardening - std::min(rho, k0 * law.peak_ratio(s.regularized, k0, k1))) < 1e-18);
           if (a == 1. && c == 0.)
             BOOST_TEST(s.regularized == rho);
+          if (rho <= k0) // gate: local law before the onset
+            BOOST_TEST((s.regularized == rho && s.softening == 0.));
         }
 }
 

@@ -647,10 +647,23 @@ BOOST_AUTO_TEST_CASE(nonlocal_hook)
       pw.committed[Model::nonlocal_neighbour_share]     = 0.6 * 1e-3;
       pw.step(e);
       const double kh = pw.s(Model::radius) - pw.s(Model::softening);
-      BOOST_TEST(std::abs(pw.s(Model::regularized) - (kh + 0.4 * pw.s(Model::softening) + 6e-4)) <= 1e-15);
+      if (pw.s(Model::radius) > 1e-4) // past its own onset
+        BOOST_TEST(std::abs(pw.s(Model::regularized) - (kh + 0.4 * pw.s(Model::softening) + 6e-4)) <= 1e-15);
+      else
+        BOOST_TEST(pw.s(Model::regularized) == pw.s(Model::radius));
       BOOST_TEST(pw.s(Model::nonlocal_self_weight) == 0.4); // copied through
     }
   BOOST_TEST(pw.s(Model::damage_variable) > pl.s(Model::damage_variable)); // more softened neighbours damage it more
+
+  // Gate: before its own onset a point is not damaged by its neighbours' share.
+  Point<2> pe(*mn);
+  SymmetricTensor<2, 2> e;
+  e[0][0] = 0.9e-4;
+  pe.committed[Model::nonlocal_self_weight]     = 0.4;
+  pe.committed[Model::nonlocal_neighbour_share] = 6e-4;
+  const auto s_e = pe.step(e).stress[0];
+  BOOST_TEST(pe.s(Model::damage_variable) == 0.);
+  BOOST_TEST(std::abs(s_e[0][0] - ml->elastic_stiffness()[0][0][0][0] * 0.9e-4) <= 1e-12 * std::abs(s_e[0][0]));
 }
 
 // Erosion flag at 95 % of the failure strain (regularized).

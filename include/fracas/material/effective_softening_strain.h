@@ -18,7 +18,14 @@
 // which is piecewise linear in x and is solved exactly segment by segment. It is unique when g
 // increases, always for a <= 1 and for a > 1 when the rescaled law does not snap back
 // (rescaling.h). The damage of the point along that axis is then w = 1 - k_h / rho: its stress is
-// E k_h, the stress of the reference law at x. Plain C++.
+// E k_h, the stress of the reference law at x.
+//
+// Gate (seed §4.3, before eq. 4.38: the local approach "as long as there is no softening
+// response"). While rho <= k0 (the point's own surface has not left the onset surface along the
+// axis) the operator is not applied: x = rho, k_s = 0, whatever a and c. Consequence for the
+// staggered nonlocal operator: neighbours' softening cannot damage a point before its own
+// strain reaches the onset; once it does, x jumps from k0 to about k0 + c (a staggered scheme
+// accepts this jump; the neighbours' share c is from the last converged step). Plain C++.
 #include <fracas/material/damage_law.h>
 
 namespace fracas

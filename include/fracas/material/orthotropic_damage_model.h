@@ -19,7 +19,9 @@
 //   committed[nonlocal_neighbour_share+#] = sum_{J != I} alpha*_IJ  committed_J[softening + #]
 // so that the regularized softening strain is <k_s#> = alpha*_II k_s#(current) + share_#, solved
 // consistently with the point's own current k_s# (effective_softening_strain.h). The defaults
-// (1, 0) are the local model; the values are copied into the updated state unchanged.
+// (1, 0) are the local model; the values are copied into the updated state unchanged. The share
+// acts only along axes whose own radius has passed the onset (gate: effective_softening_strain.h).
+// The softening strains a neighbour contributes are state[softening + #] (0 before its onset).
 #include <fracas/material/damage_law.h>
 #include <fracas/material/orthotropic_elasticity.h>
 #include <fracas/material/rescaling.h>
