@@ -128,8 +128,9 @@ namespace fracas
                       "surface) or 'numerical consistent' (central differences of the whole update "
                       "from the committed state: 7 updates per point in 2D, 13 in 3D).");
     prm.declare_entry("Erosion threshold", "0.95", Double(0., 1.),
-                      "A point has failed when the regularized effective strain along some "
-                      "material axis reaches this fraction of its failure strain (dimensionless).");
+                      "A point has failed (element erosion) once the regularized effective strain "
+                      "along a principal direction has reached this fraction of the failure strain "
+                      "along that direction (seed eq. 4.26), dimensionless.");
   }
 
   template <int dim>

@@ -30,6 +30,7 @@ namespace fracas
       for (unsigned int k = 0; k < 6; ++k)
         n.push_back("strain mandel " + std::to_string(k));
       n.emplace_back("work density");
+      n.emplace_back("failure fraction");
       return n;
     }
 
@@ -48,8 +49,11 @@ namespace fracas
       L_gcs           = T.transpose() * L_mcs * T;
       L_reduced       = reduce(L_gcs);
       h_max           = std::numeric_limits<double>::infinity();
+      // The ratio k1/k0 along a direction (eq. 4.26) is a linear-fractional function of the
+      // squared direction cosines, so its minimum (the first to snap back) is on a material axis;
+      // in 2D the out-of-plane axis never softens.
       if (prm.regularization == Regularization::rescaling)
-        for (unsigned int i = 0; i < (prm.isotropic ? 1u : 3u); ++i)
+        for (unsigned int i = 0; i < (prm.isotropic ? 1u : plane == PlaneMode::three_d ? 3u : 2u); ++i)
           h_max = std::min(h_max, rescaler.largest_admissible_element_size(*prm.law, prm.onset[i],
                                                                            prm.failure[i]));
     }
@@ -84,10 +88,7 @@ namespace fracas
 
     bool OrthotropicDamageModel::point_failed(const double *s) const
     {
-      for (unsigned int i = 0; i < (prm.isotropic ? 1u : 3u); ++i)
-        if (s[regularized + i] >= prm.erosion_threshold * prm.failure[i])
-          return true;
-      return false;
+      return s[failed_fraction] >= prm.erosion_threshold;
     }
 
     double OrthotropicDamageModel::largest_admissible_element_size() const { return h_max; }
@@ -279,12 +280,22 @@ namespace fracas
         }
 
       // Damage variables w_# in the DCS (eqs. 4.19-4.22 at the principal effective strains on the
-      // surface, eqs. 4.26 and 4.32).
+      // surface, eqs. 4.26 and 4.32). With a regularization, the split of eqs. 4.34-4.38 is done
+      // along each principal direction q: the point's own strain on its surface (eq. 4.32), the
+      // onset and failure strains along q (eq. 4.26) and the operator ]k_s[ = a k_s + c_q with
+      // c_q = sum_i q_i^2 c_i (the neighbours' share as a tensor in the MCS, projected on q).
+      // This keeps eq. 4.47 exact along any direction under proportional loading; splitting the
+      // radii and evaluating the law on the regularized ellipsoid instead is exact only along the
+      // material axes (19 % off at 15 degrees, measured before this choice was made).
       Eigen::Vector3d w;
+      double          failure_fraction = committed[failed_fraction];
       if (prm.isotropic)
-        w.setConstant(prm.regularization == Regularization::none ?
-                        prm.law->damage(rho[0], prm.onset[0], prm.failure[0]) :
-                        1. - kh[0] / rho[0]);
+        {
+          w.setConstant(prm.regularization == Regularization::none ?
+                          prm.law->damage(rho[0], prm.onset[0], prm.failure[0]) :
+                          1. - kh[0] / rho[0]);
+          failure_fraction = std::max(failure_fraction, x[0] / prm.failure[0]);
+        }
       else
         for (int d = 0; d < 3; ++d)
           {
@@ -293,16 +304,22 @@ namespace fracas
             const double          k0  = surface_radius(prm.onset, q);   // eq. 4.26, m = 0
             const double          k1  = surface_radius(prm.failure, q); // eq. 4.26, m = 1
             if (prm.regularization == Regularization::none)
-              w[d] = prm.law->damage(own, k0, k1);
+              {
+                w[d]             = prm.law->damage(own, k0, k1);
+                failure_fraction = std::max(failure_fraction, own / k1);
+              }
             else
               {
-                // The regularized surface (radii x) gives the strain of the law along q; the
-                // point's stress is that of the law there, E k_h, on its own strain `own`.
-                const double reg = surface_radius(x, q);
-                w[d]             = 1. - std::min(own, k0 * prm.law->peak_ratio(reg, k0, k1)) / own;
+                double cq = 0.;
+                for (int i = 0; i < 3; ++i)
+                  cq += q[i] * q[i] * c[i];
+                const SofteningSplit sp = split_effective_strain(*prm.law, own, k0, k1, a, cq);
+                w[d]                    = 1. - sp.hardening / own;
+                failure_fraction        = std::max(failure_fraction, sp.regularized / k1);
               }
             w[d] = std::min(1., std::max(0., w[d]));
           }
+      state[failed_fraction] = failure_fraction;
       for (int d = 0; d < 3; ++d)
         state[damage_variable + d] = w[d];
 

@@ -98,7 +98,7 @@ int main(int argc, char **argv)
       MaterialOutputs<2> out(n_q);
       in.element_size = 0.005;
       double sink     = 0.;
-      for (int rep = 0; rep < 5; ++rep)
+      for (int rep = 0; rep < 15; ++rep)
         {
           // plain elastic reference on the same inputs
           {

@@ -820,3 +820,26 @@ BOOST_AUTO_TEST_CASE(replay_material_files)
         BOOST_TEST(m.largest_admissible_element_size() > 2.5e-3); // the coarse beam mesh
     }
 }
+
+// Rescaling off the material axes: the energy per crack area is exact along any direction
+// (the split is done along the principal direction, orthotropic_damage_model.h).
+BOOST_AUTO_TEST_CASE(rescaling_off_axis_energy)
+{
+  const std::string iso = "set Young's moduli = 30e9, 30e9, 30e9\nset Poisson's ratios = 0.2, 0.2, 0.2\n"
+                          "set Shear moduli = 12.5e9, 12.5e9, 12.5e9\nset Onset effective strains = 1e-4, 1e-4, 1e-4\n"
+                          "set Failure effective strains = 1e-3, 1e-3, 1e-3\nset Regularization = rescaling\n"
+                          "set Reference element size = 0.01\n";
+  double worst = 0.;
+  for (const double angle : {0., 15., 30., 45.})
+    for (const double r : {0.5, 2.})
+      {
+        auto         m  = make<2>(iso + "set Material axis angle = " + std::to_string(angle) + "\n");
+        const double M  = m->elastic_stiffness()[0][0][0][0];
+        const double Gf = 0.01 * 0.5 * M * 1e-4 * 1e-3;
+        const auto   E  = crack_energy(*m, r * 0.01, grid({1e-4}, 1.5e-3 / r, 4000));
+        std::printf("rescaling, load at %2.0f deg to the material axes, h_e/h_ref = %.1f: h_e D / G_f = %.6f\n",
+                    angle, r, E.first / Gf);
+        worst = std::max(worst, std::abs(E.first / Gf - 1.));
+      }
+  BOOST_TEST(worst <= 1e-6);
+}

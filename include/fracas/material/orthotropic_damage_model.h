@@ -7,10 +7,17 @@
 //
 // State of one point (flat, StateIndex): the damage-surface radii ^d k'_# along the three
 // material axes (eq. 4.30; the point's own effective strain history, never shrinking), the
-// regularized strains x_# at which the laws are evaluated, the point's own softening strains
-// k_s# (eq. 4.34), the staggered-nonlocal hook (self weight and neighbours' share, see below),
-// the damage variables w_I..III of the current DCS, and stress, strain and work for the
-// energy bookkeeping.
+// split of each radius (eqs. 4.34-4.38: regularized strain x_# and the point's own softening
+// strain k_s#, the field a nonlocal operator averages), the staggered-nonlocal hook (self weight
+// and neighbours' share, see below), the damage variables w_I..III of the current DCS, stress,
+// strain and work for the energy bookkeeping, and the failure fraction for erosion.
+//
+// Where the regularization acts. The damage w_# of each principal direction q is obtained by
+// the split of eqs. 4.34-4.38 along q itself: own strain on the surface (eq. 4.32), onset and
+// failure strains along q (eq. 4.26), operator a k_s + c_q with c_q = sum_i q_i^2 c_i. So the
+// rescaled energy per crack area (eq. 4.47) is exact along every direction, not only along the
+// material axes. The per-axis split of the radii is kept for the nonlocal field (state
+// softening + #) that neighbours read.
 //
 // Staggered nonlocal hook (eq. 4.45, seed_notes item 5). With Regularization::staggered_nonlocal
 // the point reads two things from its *committed* state, which a mesh-level operator writes
@@ -96,7 +103,8 @@ namespace fracas
         stress                 = 16, // 6 (Mandel, GCS)
         strain                 = 22, // 6 (Mandel, GCS)
         work                   = 28, // 1: int sigma : d eps (trapezoidal)
-        n_state                = 29
+        failed_fraction        = 29, // 1: max over history and directions of x_q / k1_q
+        n_state                = 30
       };
       static std::vector<std::string> state_names();
 
@@ -126,7 +134,8 @@ namespace fracas
       /** Undamaged stiffness in the GCS (plane stress: condensed). */
       Matrix6 elastic_stiffness() const;
 
-      /** Some axis' regularized strain x_# has reached threshold x failure strain. */
+      /** The regularized effective strain along some principal direction has reached (at any
+          time) threshold x the failure strain along it (eq. 4.26): state[failed_fraction]. */
       bool point_failed(const double *state) const;
 
       /** Largest element size (exclusive) the rescaled laws admit (infinite without rescaling). */
