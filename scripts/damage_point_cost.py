@@ -21,7 +21,7 @@ with open(os.path.join(out, "damage_point_cost.md"), "w") as f:
             "`build/tests/damage/damage_point_cost`, Release build) at commit `%s`, on the shared "
             "2-core development machine (other jobs running: ratios are indicative).\n\n" % commit)
     f.write("16000 plane-strain quadrature points (4000 'cells' of 4 points per `evaluate()`), material axes "
-            "at 30 degrees, best of 5 interleaved repetitions. 'elastic': strains below the onset; "
+            "at 30 degrees, best of 15 interleaved repetitions. 'elastic': strains below the onset; "
             "'softening': every point on the softening branch (the worst case).\n\n")
     f.write("| state | method | qp updates / s | time / 'none' |\n|---|---|---|---|\n")
     for state in ("elastic", "softening"):
