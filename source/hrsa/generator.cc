@@ -38,9 +38,23 @@ namespace fracas::hrsa
         InclusionSpec s = st.back();
         if (spec.shape == Shape::cylinder || spec.shape == Shape::spherocylinder)
           {
-            // Decreasing aspect ratio at fixed cross-section (Kari et al. as cited in §5.1).
-            s.semi_axes_min[0] = std::max(s.semi_axes_min[0] * f, s.semi_axes_min[1]);
-            s.semi_axes_max[0] = std::max(s.semi_axes_max[0] * f, s.semi_axes_max[1]);
+            // Decreasing aspect ratio at fixed cross-section (Kari et al. as cited in §5.1) down
+            // to length = diameter (a = b), then decreasing size at that aspect ratio.
+            if (s.semi_axes_min[0] * f >= s.semi_axes_min[1])
+              {
+                s.semi_axes_min[0] *= f;
+                s.semi_axes_max[0] = std::max(s.semi_axes_max[0] * f, s.semi_axes_min[0]);
+              }
+            else if (s.semi_axes_min[0] > s.semi_axes_min[1])
+              {
+                s.semi_axes_min[0] = s.semi_axes_min[1];
+                s.semi_axes_max[0] = s.semi_axes_max[1];
+              }
+            else
+              {
+                s.semi_axes_min *= f;
+                s.semi_axes_max *= f;
+              }
           }
         else
           {
