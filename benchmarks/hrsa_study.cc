@@ -80,6 +80,7 @@ namespace
       // Forced: decreasing aspect ratio at fixed diameter (factor 0.8 per stage, down to AR 1).
       p.strategy      = Strategy::forced;
       p.forced_stages = 11, p.forced_factor = 0.7;
+      p.grid_cell     = 2.0; // later stages are much smaller than the first fibres
       c.push_back({"fibre_ar10_forced", p, 10});
     }
     {
@@ -90,6 +91,7 @@ namespace
       c.push_back({"ellipsoid_rsa_jam", p, 3});
       p.strategy      = Strategy::forced;
       p.forced_stages = 6, p.forced_factor = 0.75;
+      p.grid_cell     = 2.0;
       c.push_back({"ellipsoid_forced", p, 3});
     }
     for (double target : {0.05, 0.10})
@@ -103,7 +105,7 @@ namespace
       }
     {
       // §5.2.4.5: Nevada-sand-like sieve curve, D50 = 0.165 mm, Cu = 2 (lengths in mm).
-      auto p     = base(3.0, 1, 0.50);
+      auto p     = base(2.4, 1, 0.50);
       p.strategy = Strategy::sieve;
       p.rsa.max_failed_inclusions = 200;
       c.push_back({"sieve_nevada", p, 1});

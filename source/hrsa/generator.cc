@@ -85,7 +85,7 @@ namespace fracas::hrsa
         fcc_r                   = std::cbrt(res.predefined_fraction * fcc_a * fcc_a * fcc_a * 3. / (16. * M_PI));
         Rmax                    = std::max(Rmax, fcc_r);
       }
-    Packer packer(p.L, p.periodic, p.gap, Rmax, p.mode, p.use_grid);
+    Packer packer(p.L, p.periodic, p.gap, Rmax, p.mode, p.use_grid, p.grid_cell);
     switch (p.strategy)
       {
         case Strategy::rsa: res.rsa = rsa_fill(packer, p.spec, p.rsa, rng); break;

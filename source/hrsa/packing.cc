@@ -49,43 +49,55 @@ namespace fracas::hrsa
   SpatialGrid::SpatialGrid(const double L, const double cell_edge, const bool periodic)
     : L_(L), periodic_(periodic)
   {
-    n_  = std::max(1, int(std::floor(L / cell_edge)));
-    n_  = std::min(n_, 200);
-    h_  = L / n_;
+    n_ = std::max(1, int(std::floor(L / cell_edge)));
+    n_ = std::min(n_, 128);
+    h_ = L / n_;
     cells_.assign(std::size_t(n_) * n_ * n_, {});
   }
 
-  int SpatialGrid::coord(const double x) const
+  template <class F>
+  void SpatialGrid::for_cells(const Vec3 &x, const double reach, F f) const
   {
-    return std::clamp(int(std::floor(x / h_)), 0, n_ - 1);
+    int lo[3], hi[3];
+    for (int d = 0; d < 3; ++d)
+      {
+        lo[d] = int(std::floor((x[d] - reach) / h_));
+        hi[d] = int(std::floor((x[d] + reach) / h_));
+        if (periodic_)
+          {
+            if (hi[d] - lo[d] + 1 >= n_)
+              lo[d] = 0, hi[d] = n_ - 1; // the box spans the whole period
+          }
+        else
+          lo[d] = std::max(lo[d], 0), hi[d] = std::min(hi[d], n_ - 1);
+      }
+    auto wrap = [this](int i) { return ((i % n_) + n_) % n_; };
+    for (int i = lo[0]; i <= hi[0]; ++i)
+      for (int j = lo[1]; j <= hi[1]; ++j)
+        for (int k = lo[2]; k <= hi[2]; ++k)
+          f(index(wrap(i), wrap(j), wrap(k)));
   }
 
-  void SpatialGrid::insert(const int id, const Vec3 &x)
+  void SpatialGrid::insert(const int id, const Vec3 &x, const double reach)
   {
-    cells_[index(coord(x[0]), coord(x[1]), coord(x[2]))].push_back(id);
+    for_cells(x, reach, [&](int c) { cells_[c].push_back(id); });
+    if (stamp_.size() <= std::size_t(id))
+      stamp_.resize(std::size_t(id) + 1, 0u);
   }
 
-  void SpatialGrid::neighbours(const Vec3 &x, std::vector<int> &out) const
+  void SpatialGrid::neighbours(const Vec3 &x, const double reach, std::vector<int> &out)
   {
     out.clear();
-    const int           ci = coord(x[0]), cj = coord(x[1]), ck = coord(x[2]);
-    std::array<int, 27> visited;
-    int                 nv = 0;
-    for (int di = -1; di <= 1; ++di)
-      for (int dj = -1; dj <= 1; ++dj)
-        for (int dk = -1; dk <= 1; ++dk)
+    ++query_;
+    for_cells(x, reach, [&](int c) {
+      for (const int id : cells_[c])
+        if (stamp_[id] != query_)
           {
-            int i = ci + di, j = cj + dj, k = ck + dk;
-            if (periodic_)
-              i = (i + n_) % n_, j = (j + n_) % n_, k = (k + n_) % n_;
-            else if (i < 0 || j < 0 || k < 0 || i >= n_ || j >= n_ || k >= n_)
-              continue;
-            const int id = index(i, j, k);
-            if (std::find(visited.begin(), visited.begin() + nv, id) != visited.begin() + nv)
-              continue;
-            visited[nv++] = id;
-            out.insert(out.end(), cells_[id].begin(), cells_[id].end());
+            stamp_[id] = query_;
+            out.push_back(id);
           }
+    });
+    std::sort(out.begin(), out.end()); // deterministic, insertion order
   }
 
   double UnitCell::volume_fraction(const int phase) const
@@ -99,8 +111,9 @@ namespace fracas::hrsa
 
   // --- Packer --------------------------------------------------------------------------------
   Packer::Packer(const double L, const bool periodic, const double gap, const double Rmax,
-                 const CheckMode mode, const bool use_grid)
-    : checker_(gap, mode), grid_(L, 2 * Rmax + gap, periodic), Rmax_(Rmax), use_grid_(use_grid)
+                 const CheckMode mode, const bool use_grid, const double grid_cell)
+    : checker_(gap, mode), grid_(L, grid_cell > 0 ? grid_cell : 2 * Rmax + gap, periodic), Rmax_(Rmax),
+      use_grid_(use_grid)
   {
     if (!(L > 0) || !(Rmax > 0) || gap < 0)
       throw std::invalid_argument("Packer: need L > 0, R > 0, gap >= 0");
@@ -122,7 +135,7 @@ namespace fracas::hrsa
         if (t.squaredNorm() > 0)
           I.translate(t);
       }
-    grid_.insert(int(cell_.inclusions.size()), I.center);
+    grid_.insert(int(cell_.inclusions.size()), I.center, I.bounding_radius + 0.5 * gap());
     cell_.inclusions.push_back(std::move(I));
   }
 
@@ -137,7 +150,7 @@ namespace fracas::hrsa
             return false;
         }
     if (use_grid_)
-      grid_.neighbours(cand.center, scratch_);
+      grid_.neighbours(cand.center, cand.bounding_radius + 0.5 * gap(), scratch_);
     else
       {
         scratch_.resize(cell_.inclusions.size());

@@ -30,6 +30,7 @@ namespace fracas::hrsa
     RsaOptions    rsa;
     CheckMode     mode = CheckMode::hierarchy;
     bool          use_grid = true;
+    double        grid_cell = 0; // edge of the neighbour grid's cells (0: 2 R_max + gap)
     // forced packing
     int    forced_stages = 6;
     double forced_factor = 0.85; // size factor (spheres, ellipsoids) or aspect-ratio factor (fibres) per stage

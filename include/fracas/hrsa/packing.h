@@ -34,16 +34,18 @@ namespace fracas::hrsa
     Inclusion draw(Rng &rng) const;
   };
 
-  /** Uniform grid of cells (edge >= the largest interaction range) holding inclusion indices:
-   *  level 1's "only near neighbours are visited". Periodic wrap of cell indices. */
+  /** Uniform grid of cells holding inclusion indices: level 1's "only near neighbours are
+   *  visited". An inclusion is entered in every cell its bounding box (centre +- reach) meets,
+   *  so that a small cell edge works with inclusions of very different sizes (forced packing).
+   *  Cell indices wrap in a periodic cell. */
   class SpatialGrid
   {
   public:
     SpatialGrid() = default;
     SpatialGrid(double L, double cell_edge, bool periodic);
-    void insert(int id, const Vec3 &x);
-    /** Indices in the 27 cells about x (each once). */
-    void neighbours(const Vec3 &x, std::vector<int> &out) const;
+    void insert(int id, const Vec3 &x, double reach);
+    /** Indices whose boxes meet the box x +- reach (each once, order of insertion). */
+    void neighbours(const Vec3 &x, double reach, std::vector<int> &out);
     int  cells_per_side() const { return n_; }
 
   private:
@@ -51,8 +53,11 @@ namespace fracas::hrsa
     int                           n_ = 1;
     bool                          periodic_ = true;
     std::vector<std::vector<int>> cells_;
+    std::vector<unsigned>         stamp_;
+    unsigned                      query_ = 0;
     int                           index(int i, int j, int k) const { return (i * n_ + j) * n_ + k; }
-    int                           coord(double x) const;
+    template <class F>
+    void for_cells(const Vec3 &x, double reach, F f) const;
   };
 
   struct UnitCell
@@ -70,9 +75,10 @@ namespace fracas::hrsa
   {
   public:
     /** max_bounding_radius: the largest R of any inclusion that will be added. */
-    /** use_grid = false visits every placed inclusion (the "SAT alone" baseline of Fig. 5.8). */
+    /** grid_cell: edge of the grid's cells (0: 2 R_max + gap).
+     *  use_grid = false visits every placed inclusion (the "SAT alone" baseline of Fig. 5.8). */
     Packer(double L, bool periodic, double gap, double max_bounding_radius,
-           CheckMode mode = CheckMode::hierarchy, bool use_grid = true);
+           CheckMode mode = CheckMode::hierarchy, bool use_grid = true, double grid_cell = 0.);
     /** True if cand (its centre inside [0,L)^3) keeps the gap to every placed inclusion (all
      *  periodic images) and, in a closed cell, lies inside the box. */
     bool fits(const Inclusion &cand);
