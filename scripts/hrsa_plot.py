@@ -84,10 +84,33 @@ def cell_picture(case_dir, png, title):
     plt.close(fig)
 
 
+def forced_breakdown(out, res):
+    """Volume fraction carried by each stage (size a,b,c) of the forced and semi-random cells."""
+    table = os.path.join(out, "hrsa.csv")
+    lines = ["case,shape,a,b,c,aspect_ratio,count,fraction"]
+    for r in csv.DictReader(open(table)):
+        if r["strategy"] not in ("forced", "semi-random"):
+            continue
+        L, rows = read_inclusions(os.path.join(out, "cases", r["case"], "inclusions.csv"))
+        groups = {}
+        for q in rows:
+            key = tuple(round(float(q[k]), 4) for k in "abc")
+            g = groups.setdefault(key, [0, 0.0])
+            g[0] += 1
+            g[1] += float(q["volume"]) / L ** 3
+        for key in sorted(groups, reverse=True):
+            a, b, c = key
+            ar = a / b if r["shape"] in ("cylinder", "spherocylinder") else max(key) / min(key)
+            lines.append("%s,%s,%g,%g,%g,%.3f,%d,%.4f" % (r["case"], r["shape"], a, b, c, ar, groups[key][0],
+                                                         groups[key][1]))
+    open(os.path.join(res, "hrsa_forced_breakdown.csv"), "w").write("\n".join(lines) + "\n")
+
+
 def main():
     out, res = sys.argv[1], sys.argv[2]
     table = os.path.join(out, "hrsa.csv")
     if os.path.exists(table):
+        forced_breakdown(out, res)
         for r in csv.DictReader(open(table)):
             d = os.path.join(out, "cases", r["case"])
             title = "%s, %s: target %.3f, achieved %.4f, %s inclusions, %.1f s" % (

@@ -136,6 +136,8 @@ namespace fracas::hrsa
           I.translate(t);
       }
     grid_.insert(int(cell_.inclusions.size()), I.center, I.bounding_radius + 0.5 * gap());
+    if (I.phase == 1)
+      volume1_ += I.volume();
     cell_.inclusions.push_back(std::move(I));
   }
 

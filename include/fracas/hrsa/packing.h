@@ -87,7 +87,9 @@ namespace fracas::hrsa
     UnitCell &cell() { return cell_; }
     const UnitCell &cell() const { return cell_; }
     OverlapChecker &checker() { return checker_; }
-    double          fraction() const { return cell_.volume_fraction(1); }
+    /** Phase-1 fraction, kept as a running sum (summing all inclusions per trial would make
+     *  RSA quadratic). */
+    double          fraction() const { return volume1_ / (cell_.L * cell_.L * cell_.L); }
     double          gap() const { return checker_.gap(); }
 
   private:
@@ -98,6 +100,7 @@ namespace fracas::hrsa
     bool             min_image_only_;
     bool             use_grid_;
     std::vector<int> scratch_;
+    double           volume1_ = 0;
   };
 
   struct RsaOptions
