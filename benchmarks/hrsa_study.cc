@@ -220,15 +220,16 @@ namespace
   void run_scaling(const std::string &out)
   {
     std::ofstream f(out + "/hrsa_scaling.csv");
-    f << "shape,L,inclusions,wall_s,trials,us_per_inclusion\n";
-    for (double L : {20., 40., 80.})
+    f << "shape,L,inclusions,wall_s,trials,us_per_inclusion,pairs_per_trial\n";
+    for (double L : {20., 40., 60., 80.})
       {
         GeneratorParameters p;
         p.L = L, p.seed = 3, p.rsa.target_fraction = 0.30;
         p.spec = spec(Shape::sphere, Vec3::Constant(1), Vec3::Constant(1));
         const auto r = generate(p);
         f << "sphere," << L << ',' << r.cell.inclusions.size() << ',' << fmt(r.wall_seconds, 4) << ',' << r.rsa.trials
-          << ',' << fmt(1e6 * r.wall_seconds / r.cell.inclusions.size(), 2) << std::endl;
+          << ',' << fmt(1e6 * r.wall_seconds / r.cell.inclusions.size(), 2) << ','
+          << fmt(double(r.counters.pairs) / r.rsa.trials, 3) << std::endl;
         std::cout << "scaling sphere L=" << L << ": N " << r.cell.inclusions.size() << " " << r.wall_seconds << " s" << std::endl;
       }
     for (double L : {10., 20., 40.})
@@ -236,7 +237,8 @@ namespace
         auto       p = speed_cell(L);
         const auto r = generate(p);
         f << "ellipsoid," << L << ',' << r.cell.inclusions.size() << ',' << fmt(r.wall_seconds, 4) << ','
-          << r.rsa.trials << ',' << fmt(1e6 * r.wall_seconds / r.cell.inclusions.size(), 2) << std::endl;
+          << r.rsa.trials << ',' << fmt(1e6 * r.wall_seconds / r.cell.inclusions.size(), 2) << ','
+          << fmt(double(r.counters.pairs) / r.rsa.trials, 3) << std::endl;
         std::cout << "scaling ellipsoid L=" << L << ": N " << r.cell.inclusions.size() << " " << r.wall_seconds << " s" << std::endl;
       }
   }
