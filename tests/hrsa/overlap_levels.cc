@@ -31,6 +31,9 @@ BOOST_AUTO_TEST_CASE(polyhedra_are_convex_and_envelopes_contain_the_shapes)
       const auto P = unit_sphere_48(circ);
       BOOST_TEST(P.faces.size() == 48u);
       BOOST_TEST(P.vertices.size() == 26u);
+      // Centrally symmetric: 72 edges in 32 directions, 48 faces in 24 normal directions.
+      BOOST_TEST(P.edge_directions.size() == 32u);
+      BOOST_TEST(P.face_axes.size() == 24u);
       for (const auto &f : P.faces)
         for (const auto &v : P.vertices)
           BOOST_TEST(eq52_delta(P.vertices[f.a], P.vertices[f.b], P.vertices[f.c], v) <= 1e-12);
