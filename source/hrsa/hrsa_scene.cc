@@ -109,8 +109,8 @@ namespace fracas::hrsa
           require(p.L > 2 * R + p.gap, P + "Cell size", "must exceed the largest inclusion's bounding diameter");
         }
       else
-        require(p.L > 5 * p.sieve_D50 * std::pow(p.sieve_Cu, 2), P + "Cell size",
-                "is too small for the sieve curve's largest grain");
+        require(p.L > 2. * lognormal_sieve_curve(p.sieve_D50, p.sieve_Cu).size.back() + p.gap, P + "Cell size",
+                "must exceed twice the sieve curve's largest grain (99 % passing)");
       if (p.strategy == Strategy::semi_random)
         require(p.spec.shape == Shape::sphere, P + "Shape", "semi-random packing needs spheres");
       if (p.strategy == Strategy::fiberform)

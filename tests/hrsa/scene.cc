@@ -41,6 +41,28 @@ namespace
   }
 } // namespace
 
+BOOST_AUTO_TEST_CASE(committed_prm_files_parse)
+{
+  for (const char *name : {"hrsa_spheres.prm", "hrsa_fibres.prm", "hrsa_nevada_sand.prm"})
+    {
+      dealii::ParameterHandler prm;
+      prm.enter_subsection("Scene");
+      prm.declare_entry("Model name", "hrsa", dealii::Patterns::Selection(fracas::SceneRegistry::instance().selection()));
+      prm.enter_subsection("Hrsa");
+      fracas::SceneRegistry::instance().all().at("hrsa").declare_parameters(prm);
+      prm.leave_subsection();
+      prm.leave_subsection();
+      prm.parse_input(std::string(FRACAS_SOURCE_DIR) + "/prm/" + name);
+      prm.enter_subsection("Scene");
+      BOOST_TEST(prm.get("Model name") == "hrsa");
+      prm.enter_subsection("Hrsa");
+      auto scene = fracas::SceneRegistry::instance().create("hrsa", "Scene/Model name");
+      scene->parse_parameters(prm); // throws InputError on a bad value
+      prm.leave_subsection();
+      prm.leave_subsection();
+    }
+}
+
 BOOST_AUTO_TEST_CASE(scene_runs_and_is_reproducible)
 {
   int                                      argc = 0;
