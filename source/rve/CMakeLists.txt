@@ -1,0 +1,12 @@
+# The RVE family (seed Ch. 4 §4.2 direct homogenization; Ch. 2 unit cells at quadrature points).
+add_library(fracas_rve SHARED
+  voigt.cc
+  unit_cell.cc
+  periodic_homogenization.cc
+  homogenized_elastic.cc
+  rve_driven.cc
+  homogenize_scene.cc)
+target_include_directories(fracas_rve PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(fracas_rve fracas_core Eigen3::Eigen)
+deal_ii_setup_target(fracas_rve)
+set_property(GLOBAL APPEND PROPERTY FRACAS_PLUGIN_LIBS fracas_rve)
