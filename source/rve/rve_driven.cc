@@ -129,19 +129,7 @@ namespace fracas
               throw std::logic_error("rve-driven: point id " + std::to_string(id) + " was never initialized");
             rec = &records[id];
           }
-          // Which copy did the driver commit?
-          if (rec->committed_generation != g)
-            {
-              if (rec->trial_generation != g || !rec->trial)
-                throw std::logic_error("rve-driven: committed generation " + std::to_string(g) +
-                                       " matches neither the stored committed (" +
-                                       std::to_string(rec->committed_generation) + ") nor trial state");
-              rec->committed            = std::move(rec->trial);
-              rec->committed_slot       = rec->trial_slot;
-              rec->committed_generation = g;
-              if (rec->requested_slot == int(rec->committed_slot))
-                rec->requested_slot = -1; // the switch has been committed
-            }
+          resolve(*rec, g);
           if (!rec->committed)
             rec->committed = slots[rec->committed_slot]->create_state(in.position[q]);
 
@@ -191,6 +179,24 @@ namespace fracas
     }
 
     template <int dim>
+    void RveDriven<dim>::resolve(Record &rec, const long g) const
+    {
+      // Which copy did the driver commit?
+      if (rec.committed_generation == g)
+        return;
+      if (rec.trial_generation != g || !rec.trial)
+        throw std::logic_error("rve-driven: committed generation " + std::to_string(g) +
+                               " matches neither the stored committed (" + std::to_string(rec.committed_generation) +
+                               ") nor the trial state");
+      rec.committed            = std::move(rec.trial);
+      rec.committed_slot       = rec.trial_slot;
+      rec.committed_generation = g;
+      rec.trial_generation     = -1;
+      if (rec.requested_slot == int(rec.committed_slot))
+        rec.requested_slot = -1; // the switch has been committed
+    }
+
+    template <int dim>
     double RveDriven<dim>::density() const
     {
       return slots.at(initial_slot)->density();
@@ -215,14 +221,16 @@ namespace fracas
     unsigned int RveDriven<dim>::slot_of(const unsigned int id) const
     {
       std::lock_guard<std::mutex> lock(mutex);
-      return records.at(id).committed_slot;
+      const Record &r = records.at(id);
+      return r.trial ? r.trial_slot : r.committed_slot;
     }
 
     template <int dim>
-    std::vector<double> RveDriven<dim>::save_point(const unsigned int id) const
+    std::vector<double> RveDriven<dim>::save_point(const dealii::ArrayView<const double> flat) const
     {
       std::lock_guard<std::mutex> lock(mutex);
-      const Record               &r = records.at(id);
+      Record                     &r = records.at(static_cast<unsigned int>(flat[1]));
+      resolve(r, static_cast<long>(flat[2]));
       std::vector<double>         v = {double(r.committed_slot), double(r.committed_generation)};
       if (r.committed)
         {

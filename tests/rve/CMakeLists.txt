@@ -1,3 +1,4 @@
 fracas_add_unit_test(rve_homogenization homogenization.cc LIBS fracas_rve)
 fracas_add_unit_test(rve_bounds_and_input bounds_and_input.cc LIBS fracas_rve)
 target_compile_definitions(rve_bounds_and_input PRIVATE FRACAS_RVE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+fracas_add_unit_test(rve_interface rve_interface.cc LIBS fracas_rve)

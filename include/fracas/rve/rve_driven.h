@@ -47,15 +47,20 @@ namespace fracas
 
       /** From the next evaluate on, the point is served by slot (0-based). */
       void request_switch(unsigned int point_id, unsigned int slot) const;
-      /** The slot serving a point now (its committed state). */
+      /** The slot that served the point's last evaluation. */
       unsigned int slot_of(unsigned int point_id) const;
-      /** Committed state of a point: [slot, generation, RVE state...]; restore_point inverts it. */
-      std::vector<double> save_point(unsigned int point_id) const;
+      /** The point's state as the driver has committed it (its flat state `committed` tells which
+          copy that is): [slot, generation, RVE state...]. restore_point() inverts it; the driver
+          restores its own flat state alongside (same generation). */
+      std::vector<double> save_point(dealii::ArrayView<const double> committed) const;
       void                restore_point(unsigned int point_id, const std::vector<double> &data) const;
       unsigned int        n_points() const { return records.size(); }
       const RVE<dim>     &rve(unsigned int slot) const { return *slots.at(slot); }
 
     private:
+      struct Record;
+      /** Make rec's committed copy the one of generation g (promoting the trial). */
+      void resolve(Record &rec, long g) const;
       struct Record
       {
         unsigned int                        committed_slot = 0, trial_slot = 0;
