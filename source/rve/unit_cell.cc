@@ -160,6 +160,20 @@ namespace fracas
       return phases;
     }
 
+    double fibre_coordinate(const Fibre &f, const unsigned int d)
+    {
+      // c[0], c[1] are the coordinates in the two axes other than f.axis, in increasing order.
+      unsigned int k = 0;
+      for (unsigned int a = 0; a < 3; ++a)
+        if (a != f.axis)
+          {
+            if (a == d)
+              return f.c[k];
+            ++k;
+          }
+      return 0.;
+    }
+
     std::string to_string(const CellType t)
     {
       switch (t)
@@ -169,6 +183,7 @@ namespace fracas
           case CellType::inclusion: return "inclusion";
           case CellType::inclusions: return "inclusions";
           case CellType::fibre: return "fibre";
+          case CellType::fibres: return "fibres";
           case CellType::voxels: return "voxels";
           case CellType::gmsh: return "gmsh";
         }
@@ -181,10 +196,10 @@ namespace fracas
       using dealii::Patterns::Double;
       using dealii::Patterns::Integer;
       prm.declare_entry("Cell type", "homogeneous",
-                        dealii::Patterns::Selection("homogeneous|laminate|inclusion|inclusions|fibre|voxels|gmsh"),
+                        dealii::Patterns::Selection("homogeneous|laminate|inclusion|inclusions|fibre|fibres|voxels|gmsh"),
                         "Where the phases are: homogeneous (phase 0), laminate, inclusion (one centred "
                         "circle/sphere of phase 'Inclusion phase'), inclusions (a list), fibre (a "
-                        "cylinder along 'Fibre axis'), voxels (phase per cell), gmsh (physical groups).");
+                        "cylinder along 'Fibre axis'), fibres (3D: a list of cylinders), voxels (phase per cell), gmsh (physical groups).");
       prm.declare_entry("Cell size", "1, 1, 1", dealii::Patterns::List(Double(0)),
                         "Edge lengths l1, l2 (, l3) of the cell (seed eq. 4.1), any consistent unit.");
       prm.declare_entry("Elements per side", "16", Integer(1, 512),
@@ -211,6 +226,9 @@ namespace fracas
       prm.declare_entry("Fibre axis", "0", Integer(0, 2), "Fibre: the axis it runs along (2 in 2D).");
       prm.declare_entry("Inclusions", "", Anything(),
                         "Inclusions: 'x, y, (z,) radius, phase; ...' circles (2D) or spheres (3D).");
+      prm.declare_entry("Fibres", "", Anything(),
+                        "Fibres (3D): 'axis, c1, c2, radius, phase; ...': a cylinder along axis through "
+                        "(c1, c2) in the other two axes taken in increasing order.");
       prm.declare_entry("Voxel counts", "", Anything(), "Voxels: nx, ny (, nz).");
       prm.declare_entry("Voxel phases", "", Anything(),
                         "Voxels: phase ids, x fastest then y then z (or use Voxel file).");
@@ -232,6 +250,7 @@ namespace fracas
              t == "inclusion"   ? CellType::inclusion :
              t == "inclusions"  ? CellType::inclusions :
              t == "fibre"       ? CellType::fibre :
+             t == "fibres"      ? CellType::fibres :
              t == "voxels"      ? CellType::voxels :
                                   CellType::gmsh;
       phases = parse_phases(prm.get("Phases"), parameter("Phases"));
@@ -263,6 +282,20 @@ namespace fracas
             inc.radius = v[dim];
             inc.phase  = static_cast<unsigned int>(v[dim + 1]);
             inclusions.push_back(inc);
+          }
+      fibres.clear();
+      for (const auto &e : split(prm.get("Fibres"), ';'))
+        if (!e.empty())
+          {
+            const auto v = doubles(e, parameter("Fibres"));
+            require(v.size() == 5 && v[0] >= 0 && v[0] <= 2 && v[0] == std::floor(v[0]), parameter("Fibres"),
+                    "each fibre reads 'axis (0..2), c1, c2, radius, phase': '" + e + "'");
+            Fibre fb;
+            fb.axis   = static_cast<unsigned int>(v[0]);
+            fb.c      = {{v[1], v[2]}};
+            fb.radius = v[3];
+            fb.phase  = static_cast<unsigned int>(v[4]);
+            fibres.push_back(fb);
           }
       voxels.clear();
       if (type == CellType::voxels)
@@ -383,6 +416,37 @@ namespace fracas
                 }
               break;
             }
+          case CellType::fibres:
+            {
+              require(dim == 3, parameter("Cell type"), "fibres needs a 3D cell (in 2D use inclusions or laminate)");
+              require(!fibres.empty(), parameter("Fibres"), "no fibre given");
+              for (unsigned int a = 0; a < fibres.size(); ++a)
+                {
+                  const auto &A = fibres[a];
+                  phase_ok(A.phase, "Fibres");
+                  require(A.radius > 0, parameter("Fibres"), "radii must be positive");
+                  for (unsigned int b = a + 1; b < fibres.size(); ++b)
+                    {
+                      const auto &B = fibres[b];
+                      double      d2 = 0;
+                      for (unsigned int d = 0; d < 3; ++d)
+                        if (d != A.axis && d != B.axis)
+                          {
+                            double dx = fibre_coordinate(A, d) - fibre_coordinate(B, d);
+                            dx -= size[d] * std::round(dx / size[d]);
+                            d2 += dx * dx;
+                          }
+                      require(std::sqrt(d2) >= A.radius + B.radius, parameter("Fibres"),
+                              "overlapping phases: fibres " + std::to_string(a) + " and " + std::to_string(b) +
+                                " (or their periodic images) overlap");
+                    }
+                  for (unsigned int d = 0; d < 3; ++d)
+                    if (d != A.axis)
+                      require(2 * A.radius < size[d], parameter("Fibres"),
+                              "fibre " + std::to_string(a) + " overlaps its own periodic image");
+                }
+              break;
+            }
           case CellType::voxels:
             {
               unsigned int n = 1;
@@ -408,7 +472,7 @@ namespace fracas
     bool UnitCellDescription::phase_per_point() const
     {
       return type == CellType::laminate || type == CellType::inclusion || type == CellType::inclusions ||
-             type == CellType::fibre;
+             type == CellType::fibre || type == CellType::fibres;
     }
 
     double UnitCellDescription::inclusion_radius() const
@@ -466,6 +530,21 @@ namespace fracas
                   return inc.phase;
               }
             return 0;
+          case CellType::fibres:
+            for (const auto &fb : fibres)
+              {
+                double r2 = 0;
+                for (unsigned int d = 0; d < 3; ++d)
+                  if (d != fb.axis)
+                    {
+                      double dx = y[d] - fibre_coordinate(fb, d);
+                      dx -= size[d] * std::round(dx / size[d]);
+                      r2 += dx * dx;
+                    }
+                if (r2 < fb.radius * fb.radius)
+                  return fb.phase;
+              }
+            return 0;
           default: return 0;
         }
     }
@@ -500,6 +579,15 @@ namespace fracas
                 }
               break;
             }
+          case CellType::fibres:
+            f[0] = 1;
+            for (const auto &fb : fibres)
+              {
+                const double v = M_PI * fb.radius * fb.radius / (size[(fb.axis + 1) % 3] * size[(fb.axis + 2) % 3]);
+                f[0] -= v;
+                f[fb.phase] += v;
+              }
+            break;
           case CellType::voxels:
             for (const auto v : voxels)
               f[v] += 1. / voxels.size();
@@ -539,6 +627,10 @@ namespace fracas
             for (const auto &inc : inclusions)
               k << ";inc=" << inc.centre[0] << "," << inc.centre[1] << "," << inc.centre[2] << ","
                 << inc.radius << "," << inc.phase;
+            break;
+          case CellType::fibres:
+            for (const auto &fb : fibres)
+              k << ";fib=" << fb.axis << "," << fb.c[0] << "," << fb.c[1] << "," << fb.radius << "," << fb.phase;
             break;
           case CellType::voxels:
             k << ";vox=" << voxel_counts[0] << "," << voxel_counts[1] << "," << voxel_counts[2] << ":";

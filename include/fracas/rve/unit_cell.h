@@ -42,6 +42,7 @@ namespace fracas
       inclusion,  // one centred circle (2D) / sphere (3D) at a given volume fraction
       inclusions, // a list of circles/spheres
       fibre,      // a cylinder along an axis (3D); in 2D only along axis 2 (its cross-section)
+      fibres,     // 3D: a list of cylinders along coordinate axes (e.g. a wire mesh)
       voxels,
       gmsh
     };
@@ -49,6 +50,16 @@ namespace fracas
     struct Inclusion
     {
       std::array<double, 3> centre{};
+      double                radius = 0.;
+      unsigned int          phase  = 1;
+    };
+
+    /** A straight fibre along a coordinate axis through (c[0], c[1]) in the other two axes (in
+        increasing order), 3D only. */
+    struct Fibre
+    {
+      unsigned int          axis = 0;
+      std::array<double, 2> c{};
       double                radius = 0.;
       unsigned int          phase  = 1;
     };
@@ -72,8 +83,9 @@ namespace fracas
       double       volume_fraction = 0.1;
       unsigned int inclusion_phase = 1;
       unsigned int fibre_axis      = 0;
-      // inclusions
+      // inclusions, fibres
       std::vector<Inclusion> inclusions;
+      std::vector<Fibre>     fibres;
       // voxels (x fastest, then y, then z)
       std::array<unsigned int, 3> voxel_counts{{1, 1, 1}};
       std::vector<unsigned int>   voxels;
@@ -107,5 +119,7 @@ namespace fracas
     };
 
     std::string to_string(CellType t);
+    /** Coordinate of a fibre's axis along direction d (d != f.axis). */
+    double fibre_coordinate(const Fibre &f, unsigned int d);
   } // namespace rve
 } // namespace fracas
