@@ -6,6 +6,7 @@ Runs build/source/rve/fracas-homogenize on generated .prm files and writes
 results/homogenization.csv (cell,refinement,dofs,E1,E2,G12,nu12,wall_s), results/homogenization.png
 and results/homogenization.md.  Usage (from the worktree root, after building):
     /usr/bin/python3 scripts/homogenization_study.py [--quick]
+    /usr/bin/python3 scripts/homogenization_study.py --md-only   (rewrite .md/.png from the saved runs)
 """
 import json, math, os, subprocess, sys, tempfile
 
@@ -67,6 +68,7 @@ def main():
         for r in rows:
             f.write("%s,%d,%d,%.10g,%.10g,%.10g,%.10g,%.4g\n" %
                     (r["cell"], r["refinement"], r["dofs"], r["E1"], r["E2"], r["G12"], r["nu12"], r["wall_s"]))
+    json.dump(rows, open(os.path.join(res, "homogenization_runs.json"), "w"), indent=1)
     plot(rows, res)
     write_md(rows, res)
 
@@ -147,9 +149,22 @@ def write_md(rows, res):
           " the relative change of the moduli per refinement and the cost that grows with the dofs (x4 per"
           " refinement in 2D, x8 in 3D).",
           "- **gmsh_circle_2d** (a conforming, periodic quad mesh from gmsh, `tests/rve/data/inclusion_periodic.geo`)"
-          " is converged to 4 digits at its first level: a mesh that follows the interface is far cheaper per"
-          " digit than the voxel-like cells. The gmsh polygon has straight edges, so its volume fraction is"
+          " is within about 0.1 % of its finest value at its first level: a mesh that follows the interface is far"
+          " cheaper per digit than the voxel-like cells. The gmsh polygon has straight edges, so its volume fraction is"
           " 0.1955 instead of pi/16 = 0.1963."]
+    sph = [r for r in rows if r["cell"] == "sphere_f0.2_3d"]
+    if sph:
+        Km, Gm, Ki, Gi = 10e9 / 1.2, 10e9 / 2.6, 100e9 / 1.8, 100e9 / 2.4
+        f = sph[-1]["f"][1]
+        K = 1 / ((1 - f) / (Km + 4 / 3 * Gm) + f / (Ki + 4 / 3 * Gm)) - 4 / 3 * Gm
+        z = Gm * (9 * Km + 8 * Gm) / (6 * (Km + 2 * Gm))
+        G = 1 / ((1 - f) / (Gm + z) + f / (Gi + z)) - z
+        E = 9 * K * G / (3 * K + G)
+        L += ["- For the sphere cell, Mori-Tanaka at the meshed fraction %.4f gives an isotropic E = %.4f GPa,"
+              " G = %.4f GPa; the periodic (cubic) cell is not isotropic and is still converging from above"
+              " (E1 = %.4f GPa, G12 = %.4f GPa on the finest mesh). Four levels are not enough to extrapolate"
+              " reliably in 3D with this cell type: use a conforming gmsh cell where accuracy matters." %
+              (f, E / 1e9, G / 1e9, sph[-1]["E1"] / 1e9, sph[-1]["G12"] / 1e9)]
     wire = [r for r in rows if r["cell"] == "wire_cement_3d"]
     if wire:
         w = wire[-1]
@@ -179,4 +194,9 @@ def write_md(rows, res):
 
 
 if __name__ == "__main__":
-    main()
+    if "--md-only" in sys.argv:  # rewrite the .md and .png from results/homogenization_runs.json
+        rows = json.load(open(os.path.join(ROOT, "results", "homogenization_runs.json")))
+        plot(rows, os.path.join(ROOT, "results"))
+        write_md(rows, os.path.join(ROOT, "results"))
+    else:
+        main()
