@@ -73,6 +73,9 @@ BOOST_AUTO_TEST_CASE(every_cell_between_voigt_reuss_and_inside_hashin_shtrikman)
                "voxels 2D");
   check_bounds(cell_from(3, "set Cell type = inclusion\nset Inclusion volume fraction = 0.2\nset Elements per side = 6\n" + two_phases),
                "sphere 20% 3D");
+  check_bounds(cell_from(3, "set Cell type = fibres\nset Fibres = 0, 0.5, 0.25, 0.15, 1; 1, 0.5, 0.75, 0.15, 1\n"
+                            "set Elements per side = 6\n" + two_phases),
+               "wire mesh 3D");
   check_bounds(cell_from(3, "set Cell type = fibre\nset Fibre axis = 0\nset Inclusion volume fraction = 0.2\nset Elements per side = 6\n" +
                               two_phases),
                "fibre 20% 3D");
@@ -209,4 +212,7 @@ BOOST_AUTO_TEST_CASE(bad_input_gives_clear_messages)
   expect_input_error(3, "set Phases = a: orthotropic E1=0 E2=1 E3=1 nu12=0.3 nu13=0.3 nu23=0.3 G12=1 G13=1 G23=1", "E3 > 0");
   expect_input_error(2, "set Phases = a: isotropic E=1", "needs nu");
   expect_input_error(2, "set Cell type = inclusion\nset Inclusion phase = 3\n" + two_phases, "only 2 phases");
+  expect_input_error(3, "set Cell type = fibres\nset Fibres = 0, 0.5, 0.4, 0.1, 1; 1, 0.5, 0.5, 0.1, 1\n" + two_phases,
+                     "overlapping phases: fibres 0 and 1");
+  expect_input_error(2, "set Cell type = fibres\nset Fibres = 0, 0.5, 0.4, 0.1, 1\n" + two_phases, "needs a 3D cell");
 }
