@@ -14,11 +14,12 @@ S="Time integrator/Explicit central difference"
 echo "case,dim,cells,quadrature,ranks,qp_updates_per_s" > $CSV.tmp
 run_case() { # name dim cells quadrature ranks steps
   local name=$1 dim=$2 cells=$3 quad=$4 ranks=$5
-  local lengths="1, 1, 1" sets=()
+  local lengths="1, 1, 1" sets=() fixed="left: x y"
+  if [ "$dim" = 3 ]; then fixed="left: x y z"; fi
   sets+=(--set "Dimension=$dim" --set "Scene/Box/Cells=$cells" --set "Scene/Box/Lengths=$lengths"
          --set "Finite elements/Quadrature=$quad" --set "Output/VTU frames=0"
          --set "Output/History interval=1000" --set "Output/Progress interval=1000"
-         --set "Boundary conditions/Fixed=left: x y$( [ $dim = 3 ] && echo ' z')"
+         --set "Boundary conditions/Fixed=$fixed"
          --set "Boundary conditions/Prescribed velocity=right: x = 1"
          --set "$S/End time=$6")
   local cmd=($BUILD/fracas benchmarks/throughput_box.prm --output-dir $OUT/$name-$ranks "${sets[@]}")
