@@ -1,0 +1,3 @@
+fracas_add_unit_test(dem_contact contact.cc LIBS fracas_dem_engine)
+fracas_add_unit_test(dem_cell cell.cc LIBS fracas_dem_engine)
+fracas_add_unit_test(dem_laboratory laboratory.cc LIBS fracas_dem)
