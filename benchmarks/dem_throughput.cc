@@ -1,11 +1,13 @@
 // DEM throughput: particle-steps per second of a dense periodic cell (Hertz–Mindlin, μ = 0.5,
 // Table 2.1 contact parameters) for several grain counts and thread counts, and the cost of one
 // quasi-static simple-shear increment (γ = 1e-4, relaxed to I_uf < 0.01) versus the grain count.
-// usage: dem_throughput STEPS N1 [N2 ...]   (threads 1 and 2 for each N)
-// prints CSV: grains,threads,particle_steps_per_s,contacts_per_grain,increment_steps,increment_seconds
+// usage: dem_throughput STEPS THREADS N1 [N2 ...]   (THREADS: comma-separated list, e.g. 1,2)
+// prints CSV: grains,threads,particle_steps_per_s (wall),particle_steps_per_cpu_s (process CPU time,
+// all threads), coordination, increment_steps, increment_seconds (wall)
 #include <fracas/dem/laboratory.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
@@ -14,14 +16,22 @@ using namespace fracas::dem;
 
 int main(int argc, char **argv)
 {
-  if (argc < 3)
+  if (argc < 4)
     {
-      std::fprintf(stderr, "usage: dem_throughput STEPS N1 [N2 ...]\n");
+      std::fprintf(stderr, "usage: dem_throughput STEPS THREADS N1 [N2 ...]\n");
       return 2;
     }
   const unsigned long steps = std::strtoul(argv[1], nullptr, 10);
-  std::printf("grains,threads,particle_steps_per_s,contacts_per_grain,increment_steps,increment_seconds\n");
-  for (int a = 2; a < argc; ++a)
+  std::vector<unsigned> thread_list;
+  for (char *p = argv[2]; *p;)
+    {
+      thread_list.push_back(std::strtoul(p, &p, 10));
+      if (*p == ',')
+        ++p;
+    }
+  std::printf("grains,threads,particle_steps_per_s,particle_steps_per_cpu_s,coordination,increment_steps,"
+              "increment_seconds\n");
+  for (int a = 3; a < argc; ++a)
     {
       const unsigned n = std::strtoul(argv[a], nullptr, 10);
       const Cloud    c = random_cloud(n, 0.43e-3, 1.18e-3, 0.3, 7);
@@ -45,13 +55,17 @@ int main(int argc, char **argv)
       cell.set_contact_parameters(cp);
       cell.set_body_damping({0.0, 0.0});
       cell.save("dem_throughput.state");
-      for (unsigned threads : {1u, 2u})
+      for (unsigned threads : thread_list)
         {
           cell.load("dem_throughput.state");
           cell.set_threads(threads);
+          timespec c0, c1;
+          clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0);
           const auto   t0 = std::chrono::steady_clock::now();
           cell.run(steps);
           const double s  = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
+          const double cpu = (c1.tv_sec - c0.tv_sec) + 1e-9 * (c1.tv_nsec - c0.tv_nsec);
           const double z  = cell.statistics().coordination;
           // one quasi-static increment of constant-volume simple shear
           cell.load("dem_throughput.state");
@@ -63,7 +77,8 @@ int main(int argc, char **argv)
           const auto      t1  = std::chrono::steady_clock::now();
           IncrementReport rep = quasi_static_increment(cell, sh, 20, r2);
           const double    s1  = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
-          std::printf("%u,%u,%.4g,%.3f,%lu,%.4g\n", n, threads, double(n) * steps / s, z, rep.steps, s1);
+          std::printf("%u,%u,%.4g,%.4g,%.3f,%lu,%.4g\n", n, threads, double(n) * steps / s,
+                      double(n) * steps / cpu, z, rep.steps, s1);
           std::fflush(stdout);
         }
     }

@@ -32,7 +32,11 @@ namespace fracas::dem
     prm.declare_entry("Number of grains", "400", Integer(2, 1000000), "Grains in the cell.");
     prm.declare_entry("Minimum diameter", "0.43e-3", Double(0), "m (seed §2.3.1: 0.43 mm).");
     prm.declare_entry("Maximum diameter", "1.18e-3", Double(0), "m (seed §2.3.1: 1.18 mm); uniform in diameter.");
-    prm.declare_entry("Initial solid fraction", "0.25", Double(0.01, 0.4), "Of the random cloud.");
+    prm.declare_entry("Initial solid fraction", "0.3", Double(0.01, 0.4), "Of the random cloud.");
+    prm.declare_entry("Size distribution", "uniform diameter", dealii::Patterns::Selection("uniform diameter|uniform volume"),
+                      "uniform diameter: diameters uniform by number; uniform volume: equal solid volume per "
+                      "diameter interval (number density proportional to d^-3).");
+    prm.declare_entry("Compaction strain per step", "1e-5", Double(0), "Largest strain increment per step of the servo while packing.");
     prm.declare_entry("Random seed", "1", Integer(0), "Seed of the cloud.");
     prm.declare_entry("Grain shear modulus", "29.0e9", Double(0), "Pa (Table 2.1).");
     prm.declare_entry("Poisson ratio", "0.15", Double(-0.99, 0.5), "(Table 2.1).");
@@ -72,6 +76,10 @@ namespace fracas::dem
     require(d_min > 0 && d_max >= d_min, where + "Maximum diameter", "need 0 < Minimum diameter <= Maximum diameter");
     solid_fraction = prm.get_double("Initial solid fraction");
     seed           = prm.get_integer("Random seed");
+    distribution   = prm.get("Size distribution") == "uniform volume" ? SizeDistribution::uniform_volume :
+                                                                       SizeDistribution::uniform_diameter;
+    compaction_strain_per_step = prm.get_double("Compaction strain per step");
+    require(compaction_strain_per_step > 0, where + "Compaction strain per step", "must be positive");
     contact.shear_modulus   = prm.get_double("Grain shear modulus");
     contact.poisson_ratio   = prm.get_double("Poisson ratio");
     contact.friction        = prm.get_double("Friction");
@@ -148,7 +156,7 @@ namespace fracas::dem
 
     if (initial_state.empty())
       {
-        const Cloud cloud = random_cloud(n_grains, d_min, d_max, solid_fraction, seed);
+        const Cloud cloud = random_cloud(n_grains, d_min, d_max, solid_fraction, seed, distribution);
         cell.initialize(cloud.H, cloud.x, cloud.radii, rho);
         ContactParameters cp = contact;
         cp.friction          = compaction_friction;
@@ -162,7 +170,7 @@ namespace fracas::dem
         mc.target_stress     = Eigen::Vector3d::Constant(-pressure);
         RelaxationSettings rs = relax;
         rs.max_steps          = compaction_max_steps;
-        rs.max_strain_rate    = 1e-5 / cell.time_step(); // at most 1e-5 strain per step
+        rs.max_strain_rate    = compaction_strain_per_step / cell.time_step();
         Csv csv(dir + "/dem_compaction.csv");
         IncrementReport r1 = quasi_static_increment(cell, mc, 1, rs);
         total_steps += r1.steps;

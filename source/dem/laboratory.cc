@@ -16,7 +16,7 @@ namespace fracas::dem
   } // namespace
 
   Cloud random_cloud(const unsigned int n, const double d_min, const double d_max, const double solid_fraction,
-                     const std::uint64_t seed)
+                     const std::uint64_t seed, const SizeDistribution distribution)
   {
     if (n == 0 || d_min <= 0 || d_max < d_min || solid_fraction <= 0 || solid_fraction > 0.4)
       throw std::invalid_argument("dem::random_cloud: need n > 0, 0 < d_min <= d_max, 0 < solid fraction <= 0.4");
@@ -26,7 +26,11 @@ namespace fracas::dem
     double Vs = 0.0;
     for (auto &r : c.radii)
       {
-        r = 0.5 * (d_min + (d_max - d_min) * uniform(g));
+        const double u = uniform(g);
+        if (distribution == SizeDistribution::uniform_diameter)
+          r = 0.5 * (d_min + (d_max - d_min) * u);
+        else // inverse of the CDF of p(d) ∝ d⁻³
+          r = 0.5 / std::sqrt(1.0 / (d_min * d_min) - u * (1.0 / (d_min * d_min) - 1.0 / (d_max * d_max)));
         Vs += 4.0 / 3.0 * pi * r * r * r;
       }
     // insert the big grains first (rejection sampling is easiest that way)

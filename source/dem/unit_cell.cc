@@ -319,6 +319,7 @@ namespace fracas::dem
     const double mu  = contact.friction;
     const double bn2 = 2.0 * contact.normal_damping, bt2 = 2.0 * contact.tangent_damping;
     const double h   = dt;
+    const double ratio_t = std::sqrt(ct / cn);
     const double L00 = L(0, 0), L01 = L(0, 1), L02 = L(0, 2), L10 = L(1, 0), L11 = L(1, 1), L12 = L(1, 2),
                  L20 = L(2, 0), L21 = L(2, 1), L22 = L(2, 2);
 
@@ -396,7 +397,8 @@ namespace fracas::dem
               const double u1 = vj[1] - vi[1] + L10 * d0 + L11 * d1 + L12 * d2 - (a2 * n0 - a0 * n2);
               const double u2 = vj[2] - vi[2] + L20 * d0 + L21 * d1 + L22 * d2 - (a0 * n1 - a1 * n0);
               const double un = u0 * n0 + u1 * n1 + u2 * n2;
-              double fn = fnel - bn2 * std::sqrt(meff * kn) * un;
+              const double snk = std::sqrt(meff * kn); // √(m* k_n); √(m* k_t) = √(ct/cn) √(m* k_n)
+              double fn = fnel - bn2 * snk * un;
               if (fn < 0.0)
                 fn = 0.0;
               // tangential spring: rotate the stored force into the new contact plane (keep its
@@ -433,7 +435,7 @@ namespace fracas::dem
                 }
               else
                 {
-                  const double ctv = bt2 * std::sqrt(meff * kt); // eq. 2.56, C = 2 β √(m* k_t)
+                  const double ctv = bt2 * ratio_t * snk; // eq. 2.56, C = 2 β √(m* k_t)
                   T0 = t0 - ctv * ut0, T1 = t1 - ctv * ut1, T2 = t2 - ctv * ut2;
                 }
               ft[0] = t0, ft[1] = t1, ft[2] = t2;
@@ -505,15 +507,26 @@ namespace fracas::dem
     const double       at = damping.translational, ar = damping.rotational;
     const double       hh = 0.5 * dt;
     auto kick = [&]() {
+      if (at == 0.0 && ar == 0.0)
+        {
+          double *__restrict V = v.data(), *__restrict W = w.data();
+          const double *__restrict Fp = f.data(), *__restrict Tp = tq.data(), *__restrict im = inv_m.data(),
+                                   *__restrict iI = inv_I.data();
+          for (unsigned int i = 0; i < N; ++i)
+            {
+              const double a = hh * im[i], b = hh * iI[i];
+              V[3 * i] += a * Fp[3 * i], V[3 * i + 1] += a * Fp[3 * i + 1], V[3 * i + 2] += a * Fp[3 * i + 2];
+              W[3 * i] += b * Tp[3 * i], W[3 * i + 1] += b * Tp[3 * i + 1], W[3 * i + 2] += b * Tp[3 * i + 2];
+            }
+          return;
+        }
+      auto sgn = [](double q) { return q > 0.0 ? 1.0 : (q < 0.0 ? -1.0 : 0.0); };
       for (unsigned int i = 0; i < N; ++i)
         for (int k = 0; k < 3; ++k)
           {
             const unsigned q = 3 * i + k;
-            double         F = f[q], T = tq[q];
-            if (at > 0.0)
-              F -= at * std::abs(F) * (v[q] > 0.0 ? 1.0 : (v[q] < 0.0 ? -1.0 : 0.0));
-            if (ar > 0.0)
-              T -= ar * std::abs(T) * (w[q] > 0.0 ? 1.0 : (w[q] < 0.0 ? -1.0 : 0.0));
+            const double   F = f[q] - at * std::abs(f[q]) * sgn(v[q]);
+            const double   T = tq[q] - ar * std::abs(tq[q]) * sgn(w[q]);
             v[q] += hh * F * inv_m[i];
             w[q] += hh * T * inv_I[i];
           }

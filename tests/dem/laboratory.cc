@@ -10,12 +10,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <vector>
 
 namespace
 {
-  dealii::ParameterHandler make(const std::string &text)
+  void make(dealii::ParameterHandler &prm, const std::string &text)
   {
-    dealii::ParameterHandler prm;
     prm.enter_subsection("Scene");
     prm.enter_subsection("Dem laboratory");
     fracas::dem::LaboratoryScene::declare_parameters(prm);
@@ -24,7 +25,6 @@ namespace
     prm.parse_input_from_string("subsection Scene\nsubsection Dem laboratory\n" + text + "\nend\nend\n");
     prm.enter_subsection("Scene");
     prm.enter_subsection("Dem laboratory");
-    return prm;
   }
 } // namespace
 
@@ -32,7 +32,8 @@ BOOST_AUTO_TEST_CASE(compaction_then_simple_shear)
 {
   const std::string dir = "dem_laboratory_out";
   std::filesystem::create_directories(dir);
-  auto prm = make("set Test = simple shear\nset Number of grains = 400\nset Target pressure = 100e3\n"
+  dealii::ParameterHandler prm;
+  make(prm, "set Test = simple shear\nset Number of grains = 400\nset Target pressure = 100e3\n"
                   "set Strain increment = 1e-3\nset Final strain = 0.005\nset Unbalanced force tolerance = 0.02\n"
                   "set Stress tolerance = 0.02\nset Density scaling = 100\n");
   fracas::dem::LaboratoryScene scene;
@@ -42,7 +43,25 @@ BOOST_AUTO_TEST_CASE(compaction_then_simple_shear)
   scene.run(ctx);
   const std::string s = summary.dump();
   BOOST_TEST_MESSAGE(s);
-  BOOST_TEST(s.find("\"compaction_converged\":true") != std::string::npos);
+  // both compaction stages (frictionless, then μ = 0.5) reached I_uf and the target pressure
+  {
+    std::ifstream cin(dir + "/dem_compaction.csv");
+    std::string   l;
+    std::getline(cin, l);
+    for (int k = 0; k < 2; ++k)
+      {
+        BOOST_REQUIRE(std::getline(cin, l));
+        std::vector<double> v;
+        std::stringstream   ss(l);
+        for (std::string c; std::getline(ss, c, ',');)
+          v.push_back(std::stod(c));
+        BOOST_TEST(v[2] == 1.0);                                          // converged
+        BOOST_TEST(v[16] == 100e3, boost::test_tools::tolerance(0.02));  // p
+        BOOST_TEST(v[18] > 0.30);                                         // porosity
+        BOOST_TEST(v[18] < 0.40);
+        BOOST_TEST(v[19] > 4.0); // coordination number
+      }
+  }
   std::ifstream in(dir + "/dem_simple_shear.csv");
   std::string   line;
   int           rows = 0;
@@ -53,7 +72,8 @@ BOOST_AUTO_TEST_CASE(compaction_then_simple_shear)
 
 BOOST_AUTO_TEST_CASE(bad_input_names_the_parameter)
 {
-  auto prm = make("set Minimum diameter = 2e-3\nset Maximum diameter = 1e-3\n");
+  dealii::ParameterHandler prm;
+  make(prm, "set Minimum diameter = 2e-3\nset Maximum diameter = 1e-3\n");
   fracas::dem::LaboratoryScene scene;
   try
     {

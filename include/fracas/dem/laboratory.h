@@ -12,14 +12,23 @@
 
 namespace fracas::dem
 {
-  /** A sparse random cloud of spheres (diameters uniform in [d_min, d_max]) in a cube whose
-   *  solid fraction is `solid_fraction`, without overlaps; reproducible from `seed`. */
+  /** How diameters are drawn in [d_min, d_max]: uniform in diameter (by number), or with equal
+   *  solid volume per diameter interval (number density ∝ d⁻³, more small grains). */
+  enum class SizeDistribution
+  {
+    uniform_diameter,
+    uniform_volume
+  };
+
+  /** A sparse random cloud of spheres in a cube whose solid fraction is `solid_fraction`,
+   *  without overlaps; reproducible from `seed`. */
   struct Cloud
   {
     Eigen::Matrix3d     H;
     std::vector<double> x, radii;
   };
-  Cloud random_cloud(unsigned int n, double d_min, double d_max, double solid_fraction, std::uint64_t seed);
+  Cloud random_cloud(unsigned int n, double d_min, double d_max, double solid_fraction, std::uint64_t seed,
+                     SizeDistribution distribution = SizeDistribution::uniform_diameter);
 
   struct RelaxationSettings
   {

@@ -20,7 +20,8 @@ namespace fracas::dem
   private:
     std::string   test, initial_state, save_state;
     unsigned int  n_grains = 400, threads = 1;
-    double        d_min = 0.43e-3, d_max = 1.18e-3, solid_fraction = 0.25;
+    double        d_min = 0.43e-3, d_max = 1.18e-3, solid_fraction = 0.3, compaction_strain_per_step = 1e-5;
+    SizeDistribution distribution = SizeDistribution::uniform_diameter;
     std::uint64_t seed = 1;
     ContactParameters contact;
     double        compaction_friction = 0.0, body_damping = 0.0, compaction_body_damping = 0.2;
