@@ -207,21 +207,32 @@ namespace fracas::dem
         const std::string tmp = dir + "/dem_moduli_initial.state";
         cell.save(tmp);
         const Eigen::Matrix3d s0 = cell.stress();
-        MixedControl mc;
-        mc.strain_increment = -modulus_strain * Eigen::Matrix3d::Identity();
-        IncrementReport rk = quasi_static_increment(cell, mc, apply_steps, relax);
-        const double K = (-(cell.stress().trace() - s0.trace()) / 3.0) / (3.0 * modulus_strain);
-        cell.load(tmp);
-        cell.set_contact_parameters(contact);
-        MixedControl ms;
-        ms.strain_increment(0, 1) = modulus_strain; // γ_xy, x displaced in proportion to y
-        IncrementReport rg = quasi_static_increment(cell, ms, apply_steps, relax);
-        const double G = (0.5 * (cell.stress()(0, 1) + cell.stress()(1, 0)) - 0.5 * (s0(0, 1) + s0(1, 0))) / modulus_strain;
+        // The initial state is in equilibrium only to I_uf and the stress tolerance, so a
+        // null increment (no strain, same relaxation) measures the drift, which is subtracted.
+        auto from_initial = [&](const Eigen::Matrix3d &dE, Eigen::Matrix3d &ds) {
+          cell.load(tmp);
+          cell.set_contact_parameters(contact);
+          MixedControl mc;
+          mc.strain_increment = dE;
+          const IncrementReport rep = quasi_static_increment(cell, mc, apply_steps, relax);
+          ds = cell.stress() - s0;
+          return rep;
+        };
+        Eigen::Matrix3d dn, dk, dg, shear = Eigen::Matrix3d::Zero();
+        shear(0, 1) = modulus_strain; // γ_xy, x displaced in proportion to y
+        const IncrementReport rn = from_initial(Eigen::Matrix3d::Zero(), dn);
+        const IncrementReport rk = from_initial(-modulus_strain * Eigen::Matrix3d::Identity(), dk);
+        const IncrementReport rg = from_initial(shear, dg);
+        const double K = (-(dk - dn).trace() / 3.0) / (3.0 * modulus_strain);
+        const double G = 0.5 * ((dg - dn)(0, 1) + (dg - dn)(1, 0)) / modulus_strain;
         std::ofstream o(dir + "/dem_moduli.csv");
-        o << std::setprecision(10) << "K,G,K_steps,K_converged,K_I_uf,G_steps,G_converged,G_I_uf\n"
-          << K << ',' << G << ',' << rk.steps << ',' << rk.converged << ',' << rk.unbalanced_force_index << ','
-          << rg.steps << ',' << rg.converged << ',' << rg.unbalanced_force_index << '\n';
-        total_steps += rk.steps + rg.steps;
+        o << std::setprecision(10)
+          << "K,G,p0,porosity,coordination,drift_p,K_steps,K_converged,K_I_uf,G_steps,G_converged,G_I_uf\n"
+          << K << ',' << G << ',' << -s0.trace() / 3.0 << ',' << cell.porosity() << ','
+          << (cell.load(tmp), cell.statistics().coordination) << ',' << -dn.trace() / 3.0 << ',' << rk.steps << ','
+          << rk.converged << ',' << rk.unbalanced_force_index << ',' << rg.steps << ',' << rg.converged << ','
+          << rg.unbalanced_force_index << '\n';
+        total_steps += rn.steps + rk.steps + rg.steps;
         if (metr)
           metr->set("bulk_modulus", K).set("shear_modulus", G);
       }
