@@ -34,7 +34,7 @@ int main(int argc, char **argv)
   for (int a = 3; a < argc; ++a)
     {
       const unsigned n = std::strtoul(argv[a], nullptr, 10);
-      const Cloud    c = random_cloud(n, 0.43e-3, 1.18e-3, 0.3, 7);
+      const Cloud    c = random_cloud(n, 0.43e-3, 1.18e-3, 0.35, 7);
       UnitCell       cell;
       cell.initialize(c.H, c.x, c.radii, 2650.0);
       ContactParameters cp;
@@ -47,9 +47,9 @@ int main(int argc, char **argv)
       mc.target_stress     = Eigen::Vector3d::Constant(-416e3);
       RelaxationSettings rs;
       rs.max_steps                  = 400000;
-      rs.unbalanced_force_tolerance = 0.02;
-      rs.stress_tolerance           = 0.02;
-      rs.max_strain_rate            = 1e-5 / cell.time_step();
+      rs.unbalanced_force_tolerance = 0.05; // a dense cell for timing; not a result packing
+      rs.stress_tolerance           = 0.05;
+      rs.max_strain_rate            = 3e-5 / cell.time_step();
       quasi_static_increment(cell, mc, 1, rs);
       cp.friction = 0.5;
       cell.set_contact_parameters(cp);
