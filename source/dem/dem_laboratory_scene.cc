@@ -281,6 +281,11 @@ namespace fracas::dem
     if (ctx.summary)
       {
         ctx.summary->object("metrics").set("grains", cell.n_grains()).set("total_steps", total_steps);
+        // eqs. 2.63-2.64 from the contacts of the final state, against the step used
+        ctx.summary->object("metrics")
+          .set("time_step", cell.time_step())
+          .set("critical_time_step_final_contacts",
+               cell.critical_time_step_from_contacts(std::max(contact.normal_damping, contact.tangent_damping)));
         ctx.summary->object("timers").set("wall_seconds", secs);
       }
   }
