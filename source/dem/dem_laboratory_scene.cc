@@ -63,6 +63,8 @@ namespace fracas::dem
     prm.declare_entry("Compaction maximum steps", "2000000", Integer(1), "For packing generation.");
     prm.declare_entry("Servo modulus", "3e8", Double(0), "Pa, stiffness estimate of the stress servo.");
     prm.declare_entry("Servo steps", "100", Double(1), "The servo closes a stress gap over about this many steps.");
+    prm.declare_entry("Servo strain per step", "2e-5", Double(0),
+                      "Largest strain increment per step of the stress servo in the tests (not packing).");
   }
 
   void LaboratoryScene::parse_parameters(dealii::ParameterHandler &prm)
@@ -110,6 +112,8 @@ namespace fracas::dem
     relax.servo_steps                = prm.get_double("Servo steps");
     require(relax.servo_modulus > 0, where + "Servo modulus", "must be positive");
     compaction_max_steps             = prm.get_integer("Compaction maximum steps");
+    servo_strain_per_step            = prm.get_double("Servo strain per step");
+    require(servo_strain_per_step > 0, where + "Servo strain per step", "must be positive");
   }
 
   namespace
@@ -140,6 +144,7 @@ namespace fracas::dem
             << ',' << st.mean_pressure << ',' << q << ',' << st.porosity << ',' << st.coordination << ','
             << st.mechanical_coordination << ',' << st.n_contacts << ',' << st.mean_rotation << ','
             << st.fabric(0, 0) << ',' << st.fabric(1, 1) << ',' << st.fabric(2, 2) << '\n';
+        out.flush();
       }
     };
   } // namespace
@@ -200,6 +205,7 @@ namespace fracas::dem
       }
 
     const Eigen::Matrix3d H0 = cell.periodic_cell().H;
+    relax.max_strain_rate    = servo_strain_per_step / cell.time_step();
     if (test == "moduli")
       {
         // K from uniform compression, G from simple shear (seed §2.3.1, Table 2.2), each from the

@@ -32,5 +32,6 @@ namespace fracas::dem
     unsigned int  cycles = 2;
     RelaxationSettings relax;
     unsigned long compaction_max_steps = 2000000;
+    double        servo_strain_per_step = 2e-5;
   };
 } // namespace fracas::dem
