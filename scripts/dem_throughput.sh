@@ -5,7 +5,7 @@
 set -euo pipefail
 B=${BUILD:-build}
 export OMP_WAIT_POLICY=passive
-mkdir -p out-dem/throughput
+mkdir -p out-dem/throughput results
 (cd out-dem/throughput && ../../$B/source/dem/dem_throughput ${STEPS:-4000} 1,2 1000 2000 4096) > out-dem/throughput/raw.csv
 cp out-dem/throughput/raw.csv results/dem_throughput.csv
 uptime >> out-dem/throughput/raw.csv

@@ -8,7 +8,7 @@ set -euo pipefail
 B=${BUILD:-build}
 LAB=$B/source/dem/fracas-dem-lab
 export OMP_WAIT_POLICY=passive
-mkdir -p out-dem/compaction out-dem/moduli out-dem/biaxial out-dem/simple_shear
+mkdir -p results out-dem/compaction out-dem/moduli out-dem/biaxial out-dem/simple_shear
 if [ -z "${SKIP_COMPACTION:-}" ]; then
   $LAB prm/dem_unit_cell_compaction.prm out-dem/compaction > out-dem/compaction/log
 fi

@@ -50,3 +50,25 @@ for a in ax.flat:
     a.set_xlabel("shear strain gamma_xy (%)"); a.grid(alpha=0.3)
 fig.suptitle("DEM unit cell, constant-volume simple shear from 416 kPa")
 fig.tight_layout(); fig.savefig(os.path.join(res, "dem_unit_cell_simple_shear.png"), dpi=110)
+
+# key numbers quoted in results/dem_unit_cell.md
+def at(xs, ys, x0):
+    i = min(range(len(xs)), key=lambda k: abs(xs[k] - x0))
+    return ys[i]
+ratio = [sy / sx for sx, sy in zip(b["sigma_xx"], b["sigma_yy"])]
+k = max(range(len(ratio)), key=lambda i: ratio[i])
+print("biaxial: increments %d, not converged %d, max steps/increment %d" % (
+    len(ea) - 1, sum(1 for c in b["converged"][1:] if c < 1), max(b["steps"])))
+print("biaxial: peak sigma_yy/sigma_xx %.3f at axial strain %.2f %%; at 20 %%: ratio %.3f, vol strain %.2f %%, Z %.2f, porosity %.4f"
+      % (ratio[k], ea[k], ratio[-1], -b["volumetric_strain"][-1] * 100, b["coordination"][-1], b["porosity"][-1]))
+print("biaxial: sigma_xx range %.1f..%.1f kPa" % (min(b["sigma_xx"][1:]) / 1e3, max(b["sigma_xx"][1:]) / 1e3))
+import math
+sphi = (ratio[k] - 1) / (ratio[k] + 1)
+print("biaxial: peak mobilized friction angle (sigma_yy, sigma_xx) %.1f deg" % math.degrees(math.asin(sphi)))
+print("shear: increments %d, not converged %d, max steps/increment %d" % (
+    len(g) - 1, sum(1 for c in s["converged"][1:] if c < 1), max(s["steps"])))
+for g0 in [0.05, 1, 5, 10, 20]:
+    print("shear: gamma %.2f %%: tau %.1f kPa, p %.1f kPa, tau/p %.3f, Z %.2f" % (
+        g0, at(g, s["sigma_xy"], g0) / 1e3, at(g, s["p"], g0) / 1e3,
+        at(g, s["sigma_xy"], g0) / at(g, s["p"], g0), at(g, s["coordination"], g0)))
+print("shear: secant G at first increment %.1f MPa" % ((s["sigma_xy"][1] - s["sigma_xy"][0]) / s["F_xy"][1] / 1e6))
