@@ -9,7 +9,7 @@ out, res = sys.argv[1], sys.argv[2]
 
 def read(path):
     with open(path) as f:
-        rows = list(csv.DictReader(f))
+        rows = [r for r in csv.DictReader(f) if None not in r.values() and "" not in r.values()]  # a run cut short may leave a partial last line
     return {k: [float(r[k]) for r in rows] for k in rows[0]}
 
 for src, dst in [("compaction/dem_compaction.csv", "dem_unit_cell_compaction.csv"),
