@@ -9,6 +9,7 @@
 #include <fracas/fe/solid_problem.h>
 #include <fracas/integrator/interface.h>
 #include <fracas/material/interface.h>
+#include <fracas/output/writer.h>
 
 #include <chrono>
 #include <filesystem>
@@ -55,7 +56,11 @@ namespace fracas
       prm.declare_entry("Directory", "output", Patterns::Anything(),
                         "Output directory (created; --output-dir overrides).");
       prm.declare_entry("VTU frames", "10", Patterns::Integer(0),
-                        "Number of VTU/PVTU frames over the run (0: none).");
+                        "Number of output frames over the run, for every writer (0: none).");
+      prm.declare_entry("Writers", "vtu",
+                        Patterns::MultipleSelection(OutputWriterRegistry<2>::instance().selection()),
+                        "Output writers called at each frame (comma-separated; empty: none).");
+      OutputWriterRegistry<2>::instance().declare_all(prm);
       prm.declare_entry("History interval", "1", Patterns::Integer(1),
                         "Write a history.csv row every this many steps.");
       prm.declare_entry("Progress interval", "10", Patterns::Double(0.),

@@ -5,6 +5,7 @@
 #include <fracas/core/scene.h>
 #include <fracas/fe/solid_problem.h>
 #include <fracas/integrator/interface.h>
+#include <fracas/output/writer.h>
 
 #include <fstream>
 
@@ -95,10 +96,19 @@ namespace fracas
       output.vtu_frames        = prm.get_integer("VTU frames");
       output.history_interval  = prm.get_integer("History interval");
       output.progress_interval = prm.get_double("Progress interval");
+      std::vector<std::unique_ptr<OutputWriter<d>>> writers;
+      for (const auto &w : Utilities::split_string_list(prm.get("Writers")))
+        {
+          writers.push_back(OutputWriterRegistry<d>::instance().create(w, "Output/Writers"));
+          prm.enter_subsection(OutputWriterRegistry<d>::subsection_name(w));
+          writers.back()->parse_parameters(prm);
+          prm.leave_subsection();
+        }
       prm.leave_subsection();
 
       r.problem = std::make_unique<SolidProblem<d>>(ctx.comm);
       r.problem->output_directory = ctx.output_directory;
+      r.problem->writers          = std::move(writers);
       r.problem->setup(prm, *r.scene, plane);
 
       prm.enter_subsection("Time integrator");

@@ -641,6 +641,39 @@ namespace fracas
   }
 
   template <int dim>
+  void SolidProblem<dim>::elastic_force(const VectorType &v, VectorType &f) const
+  {
+    const auto          C  = material->elastic_stiffness();
+    const unsigned int  nd = fe.n_dofs_per_cell();
+    std::vector<double> vl(nd), fl(nd);
+    f = 0.;
+    for (const CellCache &c : cells)
+      {
+        for (unsigned int i = 0; i < nd; ++i)
+          vl[i] = v(c.dofs[i]);
+        std::fill(fl.begin(), fl.end(), 0.);
+        for (unsigned int q = 0; q < n_q; ++q)
+          {
+            SymmetricTensor<2, dim> e;
+            const double           *g = &c.grad[q * n_v * dim];
+            for (unsigned int i = 0; i < nd; ++i)
+              for (unsigned int b = 0; b < dim; ++b)
+                e[dof_component[i]][b] += (dof_component[i] == b ? 1. : 0.5) * vl[i] * g[dof_vertex[i] * dim + b];
+            const SymmetricTensor<2, dim> s = C * e;
+            for (unsigned int i = 0; i < nd; ++i)
+              {
+                double sum = 0;
+                for (unsigned int b = 0; b < dim; ++b)
+                  sum += s[dof_component[i]][b] * g[dof_vertex[i] * dim + b];
+                fl[i] += sum * c.JxW[q];
+              }
+          }
+        f.add(c.dofs, fl);
+      }
+    f.compress(VectorOperation::add);
+  }
+
+  template <int dim>
   void SolidProblem<dim>::commit_state()
   {
     if (material->n_state_variables() == 0)

@@ -40,6 +40,10 @@ namespace fracas
                         "Allow a time step above the critical one (for stability tests).");
       prm.declare_entry("Mass damping", "0", Patterns::Double(0.),
                         "Mass-proportional Rayleigh damping coefficient alpha (1/s).");
+      prm.declare_entry("Stiffness damping", "0", Patterns::Double(0.),
+                        "Stiffness-proportional Rayleigh damping coefficient beta (s), applied "
+                        "with the undamaged elastic stiffness; the critical step is reduced to "
+                        "dt_c (sqrt(1 + xi^2) - xi), xi = beta / dt_c.");
       prm.declare_entry("Energy error limit", "0.5", Patterns::Double(0.),
                         "Relative energy-balance error above which the run is stopped as "
                         "unstable (exit 3).");
@@ -54,6 +58,7 @@ namespace fracas
       safety        = prm.get_double("Safety factor");
       force         = prm.get_bool("Force time step");
       alpha         = prm.get_double("Mass damping");
+      beta          = prm.get_double("Stiffness damping");
       error_limit   = prm.get_double("Energy error limit");
       max_steps     = prm.get_integer("Maximum steps");
       require(safety > 0., base + "Safety factor", "must be positive");
@@ -64,7 +69,11 @@ namespace fracas
       if (end_time == 0.)
         end_time = scene.default_end_time();
       require(end_time > 0., base + "End time", "must be positive (this scene has no default)");
-      const double crit = problem.critical_time_step();
+      // Stiffness-proportional damping lowers the stability limit of the highest mode
+      // (omega_max = 2 / dt_c, damping ratio xi = beta omega_max / 2).
+      const double xi   = beta / problem.critical_time_step();
+      const double crit = problem.critical_time_step() * (std::sqrt(1. + xi * xi) - xi);
+      critical          = crit;
       dt                = requested_dt > 0. ? requested_dt : safety * crit;
       if (dt > crit && !force)
         {
@@ -89,7 +98,8 @@ namespace fracas
 
   private:
     const std::string base = "Time integrator/Explicit central difference/";
-    double            end_time = 0, requested_dt = 0, safety = 0.9, alpha = 0, error_limit = 0.5;
+    double            end_time = 0, requested_dt = 0, safety = 0.9, alpha = 0, beta = 0,
+                      error_limit = 0.5, critical = 0;
     bool              force = false;
     long              max_steps = 0;
     double            dt        = 0;
@@ -107,7 +117,8 @@ namespace fracas
 
     VectorType u(P.owned_dofs, comm), u_prev(P.owned_dofs, comm), v(P.owned_dofs, comm),
       v_new(P.owned_dofs, comm), f_int(P.owned_dofs, comm), f_ext(P.owned_dofs, comm),
-      r(P.owned_dofs, comm), F_prev(P.owned_dofs, comm), v_mid(P.owned_dofs, comm);
+      r(P.owned_dofs, comm), F_prev(P.owned_dofs, comm), v_mid(P.owned_dofs, comm),
+      f_beta(P.owned_dofs, comm);
     VectorType u_g(P.owned_dofs, P.relevant_dofs, comm), u_old_g(P.owned_dofs, P.relevant_dofs, comm),
       v_g(P.owned_dofs, P.relevant_dofs, comm);
     const unsigned int n_local = u.locally_owned_size();
@@ -153,12 +164,19 @@ namespace fracas
         {
           TimerOutput::Scope s(timer, "update");
           P.external_force(t, f_ext);
+          if (beta > 0.)
+            {
+              v_g = v;
+              P.elastic_force(v_g, f_beta);
+              f_beta *= beta;
+            }
+          const double *fb = f_beta.begin();
           double       *vo = v.begin(), *vn = v_new.begin(), *rr = r.begin(), *Fp = F_prev.begin();
           const double *fi = f_int.begin(), *fe = f_ext.begin(), *uu = u.begin(), *up = u_prev.begin();
           double        dW_ext = 0, dW_damp = 0, k = 0;
           for (unsigned int i = 0; i < n_local; ++i)
             {
-              const double damping = alpha * m[i] * vo[i];
+              const double damping = alpha * m[i] * vo[i] + fb[i];
               const double force   = fe[i] - fi[i] - damping;
               vn[i]                = vo[i] + dt * force / m[i];
               rr[i]                = 0.;
@@ -179,7 +197,7 @@ namespace fracas
                   default: break;
                 }
               // Reaction: the force the support adds so that M a = f + r.
-              rr[i] = m[i] * (vn[i] - vo[i]) / dt - (fe[i] - fi[i] - alpha * m[i] * vo[i]);
+              rr[i] = m[i] * (vn[i] - vo[i]) / dt - (fe[i] - fi[i] - alpha * m[i] * vo[i] - fb[i]);
             }
           // External work over [t_{n-1}, t_n] by the trapezoidal rule with F = f_ext + r.
           for (unsigned int i = 0; i < n_local; ++i)
@@ -222,8 +240,7 @@ namespace fracas
                           "energy-balance error %.3g exceeds the limit %.3g at step %lu "
                           "(t = %.6g s): the solution is growing (time step %.4g s = %.3f x the "
                           "critical %.4g s) or has become non-finite",
-                          error, error_limit, n, t, dt, dt / P.critical_time_step(),
-                          P.critical_time_step());
+                          error, error_limit, n, t, dt, dt / critical, critical);
             summary.set("steps", n);
             summary.set("energy_balance_error_max", max_error);
             throw NumericalFailure(msg, n, t);
@@ -243,14 +260,15 @@ namespace fracas
             row.insert(row.end(), pv.begin(), pv.end());
             history.write(row);
           }
-        if (output.vtu_frames > 0 && (t >= next_frame * end_time / output.vtu_frames - 0.5 * dt || last))
+        if (output.vtu_frames > 0 && !P.writers.empty() && (t >= next_frame * end_time / output.vtu_frames - 0.5 * dt || last))
           {
             v_mid = v;
             v_mid.add(1., v_new);
             v_mid *= 0.5;
             u_g = u;
             v_g = v_mid;
-            P.write_vtu(output.directory, next_frame, t, u_g, v_g);
+            for (auto &w : P.writers)
+              w->write(P, output.directory, next_frame, t, u_g, v_g);
             ++next_frame;
           }
         const auto now = std::chrono::steady_clock::now();
@@ -289,6 +307,7 @@ namespace fracas
     summary.set("integrator", "explicit central difference");
     summary.set("steps", n_steps);
     summary.set("time_step", dt);
+    summary.set("time_step_critical_damped", critical);
     summary.set("end_time", end_time);
     summary.set("energy_balance_error", error);
     summary.set("energy_balance_error_max", max_error);

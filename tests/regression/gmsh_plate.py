@@ -17,4 +17,11 @@ ux = c["corner_ux"][-1]
 check(abs(ux - t * L / E) < 0.005 * t * L / E, "corner u_x %.5e m vs t L / E = %.5e m" % (ux, t * L / E))
 rx = c["reaction_left_x"][-1]
 check(abs(rx + t * L) < 0.005 * t * L, "left reaction %.5e N/m balances -t L = %.5e" % (rx, -t * L))
+import glob
+csvs = sorted(glob.glob(os.path.join(out, "cells-*-r0.csv")))
+check(len(csvs) == 2 and os.path.exists(os.path.join(out, "solution.pvd")), "both writers wrote their frames")
+rows = [l.split(",") for l in open(csvs[-1]).read().splitlines()[2:]]
+sxx = [float(r[2]) for r in rows]
+check(len(rows) == s["cells"] and max(abs(v - t) for v in sxx) < 0.01 * t,
+      "cell csv: %d cells, stress_xx = t within 1 %% (worst %.4e)" % (len(rows), max(abs(v - t) for v in sxx)))
 finish()

@@ -16,6 +16,7 @@
 #include <fracas/core/json.h>
 #include <fracas/fe/boundary_conditions.h>
 #include <fracas/material/interface.h>
+#include <fracas/output/writer.h>
 #include <fracas/scene/mesh_scene.h>
 
 #include <array>
@@ -66,6 +67,8 @@ namespace fracas
         trial state from their committed state, stores stress/strain/energies per point. */
     ForceTotals internal_force(const VectorType &u_ghosted, const VectorType &u_old_ghosted,
                                VectorType &f, double time, double time_step);
+    /** f = K_0 v with the undamaged elastic stiffness K_0 (stiffness-proportional damping). */
+    void elastic_force(const VectorType &v_ghosted, VectorType &f) const;
     /** Accept the trial state of every point (end of a converged step). */
     void commit_state();
     /** External (traction) force at time t into f (owned). */
@@ -138,6 +141,7 @@ namespace fracas
     double                                           wave_speed = 0.; // c_d (m/s)
     PlaneCondition                                   plane = PlaneCondition::three_d;
     std::string                                      output_directory;
+    std::vector<std::unique_ptr<OutputWriter<dim>>>  writers;
     dealii::ConditionalOStream                       pcout;
     mutable dealii::TimerOutput                      timer;
 
