@@ -1,0 +1,1 @@
+fracas_add_unit_test(dafalias_manzari_model model.cc LIBS fracas_dafalias_manzari)
