@@ -1,1 +1,2 @@
 fracas_add_unit_test(dafalias_manzari_model model.cc LIBS fracas_dafalias_manzari)
+fracas_add_unit_test(dafalias_manzari_plugin plugin.cc LIBS fracas_dafalias_manzari)
