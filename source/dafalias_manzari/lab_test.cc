@@ -59,7 +59,7 @@ namespace fracas
                            LabResult &res, std::string &why, Tensor &deps_out)
       {
         // kPa: the integrated stress is only smooth in Δε to about stol (adaptive substeps).
-        const double tol = std::max(set.stol, 1e-9) * std::max(s.sigma.trace() / 3., 1.);
+        const double tol = 100 * std::max(set.stol, 1e-9) * std::max(s.sigma.trace() / 3., 1.);
         bool         all_strain = true;
         for (bool b : ctl.stress)
           all_strain = all_strain && !b;

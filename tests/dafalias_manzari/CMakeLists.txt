@@ -1,2 +1,5 @@
 fracas_add_unit_test(dafalias_manzari_model model.cc LIBS fracas_dafalias_manzari)
 fracas_add_unit_test(dafalias_manzari_plugin plugin.cc LIBS fracas_dafalias_manzari)
+if(FRACAS_DM_HAVE_CERES)
+  fracas_add_unit_test(dafalias_manzari_calibration calibration.cc LIBS fracas_dafalias_manzari_calibration)
+endif()

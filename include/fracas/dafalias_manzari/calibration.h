@@ -1,0 +1,91 @@
+#pragma once
+// Calibration of the Dafalias-Manzari constants on an extended digital database (seed §3.2.4,
+// eqs. 3.18-3.24): weighted least squares over any set of tests, bounds, a bounded trust-region
+// Levenberg-Marquardt solver (Ceres Solver) with a central-difference Jacobian (eq. 3.23), a
+// multi-step strategy (subsets of constants at a time), training/verification split, and
+// standard errors from J^T W J.
+//
+// The database (EDD): a directory holding manifest.csv and one CSV per test in the lab-test format
+// (lab_test.h: eps_a,eps_v,gamma,p,q,eta,e,psi,du,tau,sigma_v,f_rel,cycle,p_floor). Manifest
+// columns: name,file,source,set,test,e0,p0,b,max_strain,n_steps,weight with source one of
+// experiment|dem|synthetic and set training|verification. Experimental and DEM virtual tests sit
+// side by side; only `source` tells them apart.
+#include <fracas/dafalias_manzari/lab_test.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace fracas
+{
+  namespace dafalias_manzari
+  {
+    struct DatabaseEntry
+    {
+      std::string name, file, source = "synthetic", set = "training";
+      LabTest     test;
+      double      weight = 1.;
+      LabResult   data; // the measured (or virtual) curve, read from file
+    };
+
+    /** Reads dir/manifest.csv and every test file it names; throws std::runtime_error. */
+    std::vector<DatabaseEntry> read_database(const std::string &dir);
+    /** Writes dir/manifest.csv and dir/<file> for every entry. */
+    void write_database(const std::string &dir, const std::vector<DatabaseEntry> &entries);
+
+    /**
+     * Target quantities of one test (eq. 3.20): y = {q/p0, e} for drained tests; in undrained tests
+     * e is constant and carries no information, so y = {q/p0, p/p0} there. The abscissa is ε_a for
+     * triaxial tests and γ for simple shear; model curves are interpolated onto the data points.
+     * Each quantity of each test is one data set of eq. 3.19 with weight w / (y^T y).
+     */
+    /** Residual vector sqrt(W) (ŷ(θ) - y) over entries of `set` ("training", "verification", or ""
+        for all). f(θ) = ½ |r|² is eq. 3.18. A simulation that stops early (integrator failure,
+        liquefaction) holds its last value, which keeps r finite and smooth enough for the solver;
+        false only if r is not finite. */
+    bool residuals(const Parameters &theta, const IntegratorSettings &settings, const std::vector<DatabaseEntry> &db,
+                   const std::string &set, std::vector<double> &r);
+    /** The model's predicted curves (same abscissae as the data) for plots. */
+    std::vector<LabResult> predictions(const Parameters &theta, const IntegratorSettings &settings,
+                                       const std::vector<DatabaseEntry> &db);
+
+    struct CalibrationStep
+    {
+      std::vector<std::string> free; // names of the constants calibrated in this step
+    };
+
+    struct CalibrationOptions
+    {
+      std::vector<CalibrationStep>                 steps;
+      std::array<double, Parameters::n_constants> lower, upper;
+      double       relative_fd_step = 1e-2; // eq. 3.23 δθ_j = relative_fd_step * max(|θ_j|, scale_j)
+      double       c1               = 0.;   // eq. 3.24 C1: stop when f <= c1 (seed: 0.01)
+      double       c2               = 1e-8; // eq. 3.24 C2: projected-gradient tolerance
+      unsigned int max_iterations   = 50;
+      bool         verbose          = false;
+    };
+    /** Bounds: a broad physically admissible box around Table 3.3's range. */
+    CalibrationOptions default_options();
+
+    struct CalibrationReport
+    {
+      Parameters                                  start, calibrated;
+      std::array<double, Parameters::n_constants> std_error;   // NaN: not identifiable (J^T W J singular)
+      std::array<bool, Parameters::n_constants>   calibrated_flag; // free in some step
+      std::vector<double>                         cost_per_step; // f after each step
+      double       f_start = 0, f_final = 0, f_verification_start = 0, f_verification_final = 0;
+      unsigned int n_residuals = 0, iterations = 0, simulations = 0;
+      std::vector<std::string> step_summaries;
+      double       smallest_singular_value = 0;
+    };
+
+    CalibrationReport calibrate(const Parameters &start, const IntegratorSettings &settings,
+                                const std::vector<DatabaseEntry> &db, const CalibrationOptions &options);
+
+    /** Standard errors from J^T W J at θ (free constants only), central differences. */
+    std::array<double, Parameters::n_constants> standard_errors(const Parameters &theta, const IntegratorSettings &settings,
+                                                                const std::vector<DatabaseEntry> &db,
+                                                                const std::vector<unsigned int> &free,
+                                                                double relative_step, double *smallest_sv = nullptr);
+  } // namespace dafalias_manzari
+} // namespace fracas

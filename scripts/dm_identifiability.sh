@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Identifiability study (issue #10): synthetic Case 12b EDD with 2 % noise, perturbed start,
+# multi-step bounded LM (Ceres), standard errors. Writes results/dafalias_manzari.csv and plots.
+# Usage: scripts/dm_identifiability.sh [BUILD_DIR]
+set -euo pipefail
+B=${1:-build}
+O=results/dafalias_manzari_identifiability
+rm -rf $O
+$B/source/dafalias_manzari/dm_identifiability $O
+cp $O/dafalias_manzari.csv results/dafalias_manzari.csv
+/usr/bin/python3 scripts/dm_plots.py fits $O

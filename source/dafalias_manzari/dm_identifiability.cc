@@ -1,0 +1,163 @@
+// dm_identifiability OUTPUT_DIR [--quick]: the identifiability study of issue #10.
+// 1. A synthetic extended digital database from Case 12b (Table 3.3, lambda_c = 0.113): drained
+//    CTC, undrained TC/TE and true triaxial tests (training) plus drained/undrained/simple-shear
+//    verification tests, with 2 % noise (multiplicative on q and p, 2 % of the change e - e0 on
+//    e), written in the EDD format (manifest.csv + one CSV per test).
+// 2. A perturbed start (±20 % on every calibrated constant, fixed seed), the multi-step bounded LM
+//    calibration, standard errors from J^T W J for all 15 constants.
+// 3. OUTPUT_DIR/dafalias_manzari.csv (parameter,true,start,calibrated,std_error), a fits CSV for the
+//    plots and a summary text.
+#include <fracas/dafalias_manzari/calibration.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <random>
+
+using namespace fracas::dafalias_manzari;
+
+int main(int argc, char **argv)
+{
+  if (argc < 2)
+    {
+      std::cerr << "usage: dm_identifiability OUTPUT_DIR [--quick]\n";
+      return 2;
+    }
+  const std::string out   = argv[1];
+  const bool        quick = argc > 2 && std::strcmp(argv[2], "--quick") == 0;
+  std::filesystem::create_directories(out);
+  const auto t0 = std::chrono::steady_clock::now();
+
+  const Parameters   truth = table_3_3("case 12b");
+  IntegratorSettings set;
+  set.stol = 1e-7; // tight enough that central differences of eq. 3.23 are not integration noise
+
+  // --- 1. synthetic EDD ---------------------------------------------------------------------
+  struct Spec
+  {
+    TestType    type;
+    double      e0, p0, strain;
+    std::string set;
+  };
+  std::vector<Spec> specs = {
+    {TestType::drained_triaxial_compression, 0.64, 100, 0.2, "training"},
+    {TestType::drained_triaxial_compression, 0.80, 100, 0.2, "training"},
+    {TestType::drained_triaxial_compression, 0.70, 300, 0.2, "training"},
+    {TestType::drained_triaxial_compression, 0.84, 300, 0.2, "training"},
+    {TestType::undrained_triaxial_compression, 0.80, 100, 0.1, "training"},
+    {TestType::undrained_triaxial_compression, 0.77, 300, 0.1, "training"},
+    {TestType::undrained_triaxial_extension, 0.80, 100, 0.1, "training"},
+    {TestType::true_triaxial_constant_p, 0.74, 100, 0.2, "training"},
+    {TestType::drained_triaxial_compression, 0.74, 200, 0.2, "verification"},
+    {TestType::undrained_triaxial_compression, 0.79, 200, 0.1, "verification"},
+    {TestType::undrained_simple_shear, 0.79, 100, 0.2, "verification"},
+  };
+  if (quick)
+    specs = {specs[0], specs[1], specs[4], specs[8]};
+  const unsigned int n_steps = quick ? 40 : 60, every = 3;
+  std::mt19937       rng(20261214);
+  std::normal_distribution<double> gauss(0., 1.);
+  std::vector<DatabaseEntry>      db;
+  for (unsigned int k = 0; k < specs.size(); ++k)
+    {
+      DatabaseEntry e;
+      e.test.type       = specs[k].type;
+      e.test.e0         = specs[k].e0;
+      e.test.p0         = specs[k].p0;
+      e.test.max_strain = specs[k].strain;
+      e.test.n_steps    = n_steps;
+      e.test.b          = 0.5;
+      e.set             = specs[k].set;
+      e.source          = "synthetic";
+      std::string n     = to_string(e.test.type);
+      for (auto &c : n)
+        if (c == ' ')
+          c = '_';
+      e.name = n + "_" + std::to_string(k);
+      e.file = e.name + ".csv";
+      const LabResult full = run_lab_test(truth, set, e.test);
+      for (unsigned int i = every; i < full.records.size(); i += every)
+        {
+          Record r = full.records[i];
+          r.q *= 1 + 0.02 * gauss(rng);
+          r.p *= 1 + 0.02 * gauss(rng);
+          r.e = e.test.e0 + (r.e - e.test.e0) * (1 + 0.02 * gauss(rng));
+          e.data.records.push_back(r);
+        }
+      db.push_back(e);
+    }
+  write_database(out + "/edd", db);
+  db = read_database(out + "/edd"); // calibrate from what is on disk (the format round trip)
+
+  // --- 2. perturbed start, multi-step calibration -----------------------------------------
+  CalibrationOptions opt = default_options();
+  if (quick)
+    opt.steps = {{{"M", "h0"}}};
+  Parameters                        start = truth;
+  std::uniform_int_distribution<int> coin(0, 1);
+  for (const auto &step : opt.steps)
+    for (const auto &n : step.free)
+      {
+        const unsigned int i = Parameters::index(n);
+        if (start[i] != truth[i])
+          continue; // already perturbed in an earlier step
+        const double s = coin(rng) ? 1.2 : 0.8;
+        start[i]       = std::min(std::max(truth[i] * s, opt.lower[i]), opt.upper[i]);
+      }
+  opt.verbose                 = false;
+  opt.max_iterations          = 25; // per step (cost: each LM iteration is 2 N + 1 objective evaluations)
+  const CalibrationReport rep = calibrate(start, set, db, opt);
+
+  // Standard errors for all 15 constants at the calibrated point (fixed ones included, to show
+  // which ones the data cannot constrain).
+  std::vector<unsigned int> all;
+  for (unsigned int i = 0; i < Parameters::n_constants; ++i)
+    all.push_back(i);
+  double     sv_all = 0;
+  const auto se_all = quick ? rep.std_error : standard_errors(rep.calibrated, set, db, all, opt.relative_fd_step, &sv_all);
+
+  // --- 3. outputs ---------------------------------------------------------------------------
+  {
+    std::ofstream c(out + "/dafalias_manzari.csv");
+    c.precision(8);
+    c << "parameter,true,start,calibrated,std_error,calibrated_in_steps,std_error_all15\n";
+    for (unsigned int i = 0; i < Parameters::n_constants; ++i)
+      c << Parameters::names()[i] << ',' << truth[i] << ',' << start[i] << ',' << rep.calibrated[i] << ','
+        << rep.std_error[i] << ',' << (rep.calibrated_flag[i] ? 1 : 0) << ',' << se_all[i] << "\n";
+  }
+  {
+    const auto    p_start = predictions(start, set, db);
+    const auto    p_cal   = predictions(rep.calibrated, set, db);
+    std::ofstream f(out + "/dafalias_manzari_fits.csv");
+    f.precision(8);
+    f << "test,set,type,e0,p0,x,q_data,q_start,q_calibrated,y2_name,y2_data,y2_start,y2_calibrated\n";
+    for (unsigned int k = 0; k < db.size(); ++k)
+      for (unsigned int i = 0; i < db[k].data.records.size(); ++i)
+        {
+          const auto &d = db[k].data.records[i], &s = p_start[k].records[i], &m = p_cal[k].records[i];
+          const bool  dr = is_drained(db[k].test.type);
+          const bool  ss = db[k].test.type == TestType::undrained_simple_shear;
+          f << db[k].name << ',' << db[k].set << ',' << to_string(db[k].test.type) << ',' << db[k].test.e0 << ','
+            << db[k].test.p0 << ',' << (ss ? d.gamma : d.eps_a) << ',' << d.q << ',' << s.q << ',' << m.q << ','
+            << (dr ? "e" : "p") << ',' << (dr ? d.e : d.p) << ',' << (dr ? s.e : s.p) << ',' << (dr ? m.e : m.p) << "\n";
+        }
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::ofstream s(out + "/dafalias_manzari_summary.txt");
+  s << "residuals " << rep.n_residuals << " (training)\n";
+  s << "f training: start " << rep.f_start << " calibrated " << rep.f_final << "\n";
+  s << "f verification: start " << rep.f_verification_start << " calibrated " << rep.f_verification_final << "\n";
+  for (const auto &l : rep.step_summaries)
+    s << l << "\n";
+  s << "LM iterations " << rep.iterations << ", objective evaluations " << rep.simulations << "\n";
+  s << "smallest singular value of sqrt(W) J (calibrated constants) " << rep.smallest_singular_value << "\n";
+  s << "smallest singular value of sqrt(W) J (all 15, zero columns removed) " << sv_all << "\n";
+  s << "wall seconds " << wall << "\n";
+  s.close();
+  std::ifstream back(out + "/dafalias_manzari_summary.txt");
+  std::cout << back.rdbuf();
+  return 0;
+}
