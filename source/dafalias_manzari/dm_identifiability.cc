@@ -57,7 +57,7 @@ int main(int argc, char **argv)
   };
   if (quick)
     specs = {specs[0], specs[1], specs[4], specs[8]};
-  const unsigned int n_steps = quick ? 40 : 60, every = 3;
+  const unsigned int n_steps = 40, every = 2;
   std::mt19937       rng(20261214);
   std::normal_distribution<double> gauss(0., 1.);
   std::vector<DatabaseEntry>      db;
@@ -108,7 +108,7 @@ int main(int argc, char **argv)
         start[i]       = std::min(std::max(truth[i] * s, opt.lower[i]), opt.upper[i]);
       }
   opt.verbose                 = false;
-  opt.max_iterations          = 25; // per step (cost: each LM iteration is 2 N + 1 objective evaluations)
+  opt.max_iterations          = 12; // per step (cost: each LM iteration is 2 N + 1 objective evaluations)
   const CalibrationReport rep = calibrate(start, set, db, opt);
 
   // Standard errors for all 15 constants at the calibrated point (fixed ones included, to show

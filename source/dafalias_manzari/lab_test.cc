@@ -365,17 +365,22 @@ namespace fracas
 
     std::string csv_header() { return "eps_a,eps_v,gamma,p,q,eta,e,psi,du,tau,sigma_v,f_rel,cycle,p_floor"; }
 
-    void write_csv(const std::string &path, const LabResult &result)
+    void write_csv(const std::string &path, const LabResult &result, const unsigned int every)
     {
       std::ofstream o(path);
       if (!o)
         throw std::runtime_error("cannot write " + path);
       o.precision(10);
       o << csv_header() << "\n";
-      for (const auto &r : result.records)
-        o << r.eps_a << ',' << r.eps_v << ',' << r.gamma << ',' << r.p << ',' << r.q << ',' << r.eta << ',' << r.e
+      for (std::size_t k = 0; k < result.records.size(); ++k)
+        {
+          if (k % std::max(every, 1u) != 0 && k + 1 != result.records.size())
+            continue;
+          const Record &r = result.records[k];
+          o << r.eps_a << ',' << r.eps_v << ',' << r.gamma << ',' << r.p << ',' << r.q << ',' << r.eta << ',' << r.e
           << ',' << r.psi << ',' << r.du << ',' << r.tau << ',' << r.sigma_v << ',' << r.f_rel << ',' << r.cycle << ','
           << (r.p_floor ? 1 : 0) << "\n";
+        }
     }
   } // namespace dafalias_manzari
 } // namespace fracas

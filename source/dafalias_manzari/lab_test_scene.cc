@@ -36,6 +36,7 @@ namespace fracas
         prm.declare_entry("Number of cycles", "20", Integer(1), "Cyclic simple shear: full cycles at most.");
         prm.declare_entry("Cyclic shear strain step", "2e-5", Double(0), "Cyclic simple shear: gamma increment per step.");
         prm.declare_entry("Cyclic stop shear strain", "0.05", Double(0), "Cyclic simple shear stops beyond |gamma|.");
+        prm.declare_entry("Output every", "1", Integer(1), "Write every n-th step to the CSV (and the last).");
         declare_model_parameters(prm);
       }
 
@@ -60,6 +61,7 @@ namespace fracas
         base.gamma_stop    = prm.get_double("Cyclic stop shear strain");
         require(base.max_strain > 0 && base.max_strain < 1, where + "Maximum strain", "must lie in (0, 1)");
         require(base.gamma_step > 0 && base.gamma_step < 1e-2, where + "Cyclic shear strain step", "must lie in (0, 0.01)");
+        output_every = prm.get_integer("Output every");
         parse_model_parameters(prm, where, constants, settings);
         for (double p : p0s)
           require(settings.p_floor < p, where + "Pressure floor", "must be below every initial mean effective stress");
@@ -87,7 +89,7 @@ namespace fracas
                 char buf[64];
                 std::snprintf(buf, sizeof buf, "_e0_%.3f_p0_%.0f", e0, p0);
                 name += buf;
-                write_csv(ctx.output_directory + "/" + name + ".csv", r);
+                write_csv(ctx.output_directory + "/" + name + ".csv", r, output_every);
                 Json &m          = metrics.object(name);
                 const Record &b  = r.records.back();
                 m.set("completed", r.completed);
@@ -115,6 +117,7 @@ namespace fracas
       LabTest               base;
       Parameters            constants;
       IntegratorSettings    settings;
+      unsigned int          output_every = 1;
     };
   } // namespace dafalias_manzari
 } // namespace fracas

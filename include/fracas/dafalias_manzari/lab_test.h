@@ -71,8 +71,9 @@ namespace fracas
 
     LabResult run_lab_test(const Parameters &prm, const IntegratorSettings &set, const LabTest &test);
 
-    /** CSV with header eps_a,eps_v,gamma,p,q,eta,e,psi,du,tau,sigma_v,f_rel,cycle,p_floor. */
-    void write_csv(const std::string &path, const LabResult &result);
+    /** CSV with header eps_a,eps_v,gamma,p,q,eta,e,psi,du,tau,sigma_v,f_rel,cycle,p_floor; every
+        `every`-th record and always the first and the last. */
+    void write_csv(const std::string &path, const LabResult &result, unsigned int every = 1);
     std::string csv_header();
   } // namespace dafalias_manzari
 } // namespace fracas
