@@ -547,6 +547,11 @@ namespace fracas
     f = 0.;
     for (CellCache &c : cells)
       {
+        if (c.eroded) // element erosion: no force, its energy at erosion stays dissipated
+          {
+            totals.dissipated_energy += c.eroded_energy;
+            continue;
+          }
         for (unsigned int i = 0; i < nd; ++i)
           {
             ul[i] = u(c.dofs[i]);
@@ -646,8 +651,38 @@ namespace fracas
     if (material->n_state_variables() == 0)
       return;
     for (CellCache &c : cells)
-      for (auto *p : c.points)
-        p->committed = p->state;
+      {
+        if (c.eroded)
+          continue;
+        bool all_failed = true;
+        for (auto *p : c.points)
+          {
+            p->committed = p->state;
+            all_failed   = all_failed && material->point_failed(make_array_view(std::as_const(p->committed)));
+          }
+        if (all_failed)
+          {
+            // Erosion (issue 3 item 3): permanent. The energy still stored in the cell cannot
+            // be recovered once it carries no force, so it joins the dissipated energy.
+            c.eroded        = true;
+            c.eroded_energy = 0;
+            for (unsigned int q = 0; q < n_q; ++q)
+              {
+                QuadraturePointState<dim> *p = c.points[q];
+                c.eroded_energy += (p->stored_energy + p->dissipated_energy) * c.JxW[q];
+                p->stress = 0;
+              }
+          }
+      }
+  }
+
+  template <int dim>
+  unsigned long SolidProblem<dim>::n_eroded_cells() const
+  {
+    unsigned long n = 0;
+    for (const auto &c : cells)
+      n += c.eroded ? 1 : 0;
+    return Utilities::MPI::sum(n, comm);
   }
 
   template <int dim>
@@ -674,12 +709,13 @@ namespace fracas
     const unsigned int n_state = material->n_state_variables();
     std::vector<Vector<float>> stress(comps.size(), Vector<float>(n_active)),
       strain(comps.size(), Vector<float>(n_active)), state(n_state, Vector<float>(n_active));
-    Vector<float> rank(n_active), mises(n_active);
+    Vector<float> rank(n_active), mises(n_active), eroded(n_active);
     const float   my_rank = Utilities::MPI::this_mpi_process(comm);
     for (unsigned int ci = 0; ci < cells.size(); ++ci)
       {
         const unsigned int idx = cell_iterators[ci]->active_cell_index();
         rank(idx)              = my_rank;
+        eroded(idx)            = cells[ci].eroded ? 1.f : 0.f;
         SymmetricTensor<2, dim> s_avg;
         for (const auto *p : cells[ci].points)
           {
@@ -703,6 +739,7 @@ namespace fracas
       }
     data_out.add_data_vector(mises, "von_mises", DataOut<dim>::type_cell_data);
     data_out.add_data_vector(rank, "mpi_rank", DataOut<dim>::type_cell_data);
+    data_out.add_data_vector(eroded, "eroded", DataOut<dim>::type_cell_data);
     const auto state_names = material->state_variable_names();
     for (unsigned int s = 0; s < n_state; ++s)
       data_out.add_data_vector(state[s], state_names[s], DataOut<dim>::type_cell_data);

@@ -122,6 +122,7 @@ namespace fracas
     const auto probe_cols    = P.probe_columns();
     columns.insert(columns.end(), reaction_cols.begin(), reaction_cols.end());
     columns.insert(columns.end(), probe_cols.begin(), probe_cols.end());
+    columns.push_back("eroded_cells");
     HistoryWriter history(output.directory + "/history.csv", columns, comm);
 
     ForceTotals totals;
@@ -241,7 +242,9 @@ namespace fracas
             v_mid *= 0.5;
             const auto pv = P.probe_values(u, v_mid);
             row.insert(row.end(), pv.begin(), pv.end());
+            row.push_back(double(P.n_eroded_cells()));
             history.write(row);
+            scene.monitor(P, t); // the state of step n is committed
           }
         if (output.vtu_frames > 0 && (t >= next_frame * end_time / output.vtu_frames - 0.5 * dt || last))
           {
@@ -293,6 +296,7 @@ namespace fracas
     summary.set("energy_balance_error", error);
     summary.set("energy_balance_error_max", max_error);
     summary.set("qp_updates", qp_global);
+    summary.set("eroded_cells", P.n_eroded_cells());
     summary.set("qp_updates_per_s", force_time > 0 ? qp_global / force_time : 0.);
     Json &energy = summary.object("energy");
     energy.set("kinetic", K);

@@ -66,8 +66,22 @@ namespace fracas
         trial state from their committed state, stores stress/strain/energies per point. */
     ForceTotals internal_force(const VectorType &u_ghosted, const VectorType &u_old_ghosted,
                                VectorType &f, double time, double time_step);
-    /** Accept the trial state of every point (end of a converged step). */
+    /** Accept the trial state of every point (end of a converged step). Element erosion (issue
+        3 item 3): a cell all of whose points satisfy material->point_failed() on the committed
+        state is eroded, permanently; from then on internal_force() skips it (no stress, no
+        internal or hourglass force; its nodes keep their mass) and its stored plus dissipated
+        energy at erosion counts as dissipated, so that the energy balance still closes. */
     void commit_state();
+    /** Eroded cells over all ranks (collective). */
+    unsigned long n_eroded_cells() const;
+    /** Visit every locally owned cell: center, size h_e, eroded flag and its points. */
+    void for_each_cell(const std::function<void(const dealii::Point<dim> &center, double h_e,
+                                                bool eroded,
+                                                const std::vector<QuadraturePointState<dim> *> &)> &f) const
+    {
+      for (const auto &c : cells)
+        f(c.center, c.element_size, c.eroded, c.points);
+    }
     /** External (traction) force at time t into f (owned). */
     void external_force(double time, VectorType &f) const;
 
@@ -155,6 +169,8 @@ namespace fracas
       double              element_size        = 0;
       std::vector<QuadraturePointState<dim> *> points;
       dealii::Point<dim>  center;
+      bool                eroded         = false; // see commit_state()
+      double              eroded_energy  = 0;     // (stored + dissipated) at erosion (J)
     };
     unsigned int                                        n_q = 0, n_v = 0;
     std::vector<unsigned int>                           dof_vertex, dof_component;

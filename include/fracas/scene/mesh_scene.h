@@ -49,6 +49,9 @@ namespace fracas
     virtual dealii::Tensor<1, dim> initial_velocity(const dealii::Point<dim> &) const { return {}; }
     /** Default end time if the integrator's "End time" is 0 (s). */
     virtual double default_end_time() const { return 0.; }
+    /** Called by the explicit integrator at every history row (collective: on every rank, with
+        the same t), after the step's state has been committed; e.g. to track a crack tip. */
+    virtual void monitor(const SolidProblem<dim> &, double /*t*/) const {}
     /** After the run: add the scene's metrics (e.g. arrival time, crack angle). */
     virtual void postprocess(const SolidProblem<dim> &, Json & /*metrics*/) const {}
   };
