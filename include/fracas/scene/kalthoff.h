@@ -1,0 +1,44 @@
+#pragma once
+// Crack measurement of the Kalthoff scene (source/scene/kalthoff.cc), plain C++ so that it can be
+// unit tested without a mesh: the crack is the set of failed (eroded) cells connected to the
+// notch tip; its path, angles and length; the peak speed of a tip history.
+#include <cstddef>
+#include <vector>
+
+namespace fracas
+{
+  namespace kalthoff
+  {
+    struct Point2
+    {
+      double x = 0, y = 0;
+    };
+    struct FailedCell
+    {
+      double x = 0, y = 0, h = 0; // centre (m), size h_e (m)
+    };
+    struct CrackPath
+    {
+      std::vector<Point2> path;                  // notch tip first, then bin means (m)
+      Point2              end;                   // last point of the path
+      double              length            = 0; // polyline length (m)
+      double              angle_initial_deg = 0; // line fit within the fit radius, from +x
+      double              angle_chord_deg   = 0; // tip to end, from +x
+      unsigned int        fit_cells         = 0;
+      std::size_t         cells             = 0; // cells connected to the tip
+    };
+    struct TipSample
+    {
+      double      t = 0, x = 0, y = 0, length = 0;
+      std::size_t crack_cells = 0, eroded = 0;
+    };
+
+    /** Cells within connection * h of the tip seed a flood fill that joins cells closer than
+        connection * max(h_i, h_j). The path bins the crack cells by distance from the tip (bin
+        width: the mean cell size). */
+    CrackPath measure_crack(const std::vector<FailedCell> &failed, const Point2 &tip,
+                            double connection, double fit_radius);
+    /** Largest (length(t_j) - length(t_i)) / (t_j - t_i) over pairs at least window apart. */
+    double peak_speed(const std::vector<TipSample> &track, double window);
+  } // namespace kalthoff
+} // namespace fracas
