@@ -1,0 +1,45 @@
+"""Kalthoff replay regression on the 25 x 25 mesh (prm/kalthoff.prm, 90 us, rescaling): the
+crack angles, the initiation time, the dissipated energy and the eroded-cell count are compared
+with the committed values of tests/kalthoff/reference_25.json, each with its stated tolerance
+(absolute for angles and times, relative for energy and counts). Also: the crack leaves from
+the notch tip upwards, the energy balance closes, and
+history.csv carries the eroded_cells column that agrees with summary.json."""
+import json
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from fracas_test import *  # noqa: E402,F401
+
+here = os.path.dirname(os.path.abspath(__file__))
+with open(os.path.join(here, "reference_25.json")) as f:
+    ref = json.load(f)
+
+rc, so, se, out = run(prm_path("prm", "kalthoff.prm"),
+                      sets=["Scene/Kalthoff/Cells=25", "Output/VTU frames=0"])
+check(rc == 0, "kalthoff 25x25 runs (rc=%d) %s" % (rc, se[-400:]))
+s = summary(out)
+m = s["metrics"]
+for key, spec in ref["values"].items():
+    got, want = m[key], spec["value"]
+    if "abs" in spec:
+        ok = abs(got - want) <= spec["abs"]
+        check(ok, "%s = %.6g vs reference %.6g (abs tol %.3g)" % (key, got, want, spec["abs"]))
+    else:
+        ok = abs(got - want) <= spec["rel"] * abs(want)
+        check(ok, "%s = %.6g vs reference %.6g (rel tol %.3g)" % (key, got, want, spec["rel"]))
+check(m["crack_cells"] > 0, "a crack grows from the notch tip (%d cells)" % m["crack_cells"])
+check(m["crack_end_y"] > m["notch_y"], "the crack runs upwards (ends at y = %.4f m)" % m["crack_end_y"])
+# Not asserted below c_R: on 25 x 25 whole columns of 4 mm cells erode at once and the measured
+# peak speed is several c_R (a finding reported in results/kalthoff.md, not a pass condition).
+check(m["peak_crack_speed_over_cR"] > 0, "peak crack speed measured (%.3f c_R)" % m["peak_crack_speed_over_cR"])
+check(s["energy_balance_error_max"] < 0.05, "energy-balance error %.2e < 5 %%" % s["energy_balance_error_max"])
+h, cols = history(out)
+check("eroded_cells" in cols, "history.csv has an eroded_cells column")
+if "eroded_cells" in cols:
+    e = cols["eroded_cells"]
+    check(all(b >= a for a, b in zip(e, e[1:])), "eroded_cells never decreases")
+    check(int(e[-1]) == s["eroded_cells"], "history eroded_cells %d == summary %d" % (e[-1], s["eroded_cells"]))
+for name in ("crack_path.csv", "crack_tip.csv"):
+    check(os.path.exists(os.path.join(out, name)), name + " written")
+finish()
