@@ -106,7 +106,7 @@ with open(os.path.join(ROOT, "results", "kalthoff.md"), "w") as f:
             % (args.meshes, args.methods, args.ranks, commit, " (with uncommitted changes)" if dirty else ""))
     f.write("Half model, plane strain, v0 = 16.5 m/s, ramp 0.1 us, 90 us; isotropic damage from "
             "the in-plane principal strains, bilinear law, h_ref = 3 mm for rescaling, erosion at "
-            "95 %% of the failure strain. Angles from the notch axis (+x): *initial* = line fit of "
+            "95 % of the failure strain. Angles from the notch axis (+x): *initial* = line fit of "
             "the crack cells within 20 mm of the tip, *chord* = tip to the end of the path. The "
             "crack is the set of eroded cells connected to the notch tip. Initiation time = first "
             "crack-tip sample (every 0.25 us) with an eroded cell at the tip. Structured meshes "
