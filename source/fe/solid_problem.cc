@@ -654,6 +654,8 @@ namespace fracas
     f = 0.;
     for (const CellCache &c : cells)
       {
+        if (c.eroded) // an eroded cell carries no force, damping included
+          continue;
         for (unsigned int i = 0; i < nd; ++i)
           vl[i] = v(c.dofs[i]);
         std::fill(fl.begin(), fl.end(), 0.);
