@@ -7,6 +7,7 @@
 
 #include <fracas/core/input_error.h>
 #include <fracas/fe/solid_problem.h>
+#include <fracas/fe/staggered_nonlocal.h>
 #include <fracas/material/elasticity.h>
 
 #include <fstream>
@@ -89,6 +90,33 @@ namespace fracas
     setup_traction();
     compute_mass_and_time_step();
     setup_probes(scene);
+
+    // Staggered nonlocal operator (seed eqs. 4.41-4.45), only if the material asks for it.
+    nonlocal.reset();
+    const NonlocalRequest request = material->nonlocal_request();
+    if (request.enabled)
+      {
+        const QGauss<dim>                  gauss(2);
+        FEValues<dim>                      fv(fe, gauss, update_quadrature_points);
+        std::vector<Point<dim>>            positions;
+        std::vector<std::vector<double> *> states;
+        for (unsigned int ci = 0; ci < cells.size(); ++ci)
+          {
+            fv.reinit(cell_iterators[ci]);
+            for (unsigned int q = 0; q < n_q; ++q)
+              {
+                Point<dim> x;
+                if (one_point)
+                  for (unsigned int p = 0; p < gauss.size(); ++p)
+                    x += fv.quadrature_point(p) / double(gauss.size());
+                else
+                  x = fv.quadrature_point(q);
+                positions.push_back(x);
+                states.push_back(&cells[ci].points[q]->committed);
+              }
+          }
+        nonlocal = std::make_unique<NonlocalPointField<dim>>(comm, positions, states, request);
+      }
   }
 
   namespace
@@ -534,6 +562,8 @@ namespace fracas
                                                 VectorType &f, const double time,
                                                 const double time_step)
   {
+    if (nonlocal) // staggered nonlocal pre-pass: neighbours' converged values (eq. 4.45)
+      nonlocal->update();
     ForceTotals                  totals;
     const unsigned int           nd = fe.n_dofs_per_cell();
     static thread_local MaterialInputs<dim>  in;

@@ -122,6 +122,10 @@ namespace fracas
     prm.declare_entry("Reference element size", "1e-3", Double(0.),
                       "h_ref (m): element size the damage law was calibrated on (seed eq. 4.52); "
                       "used by 'rescaling'.");
+    prm.declare_entry("Nonlocal radius", "0", Double(0.),
+                      "R (m) of the bell kernel (seed eq. 4.41) of 'staggered nonlocal': the "
+                      "softening strains of the quadrature points within R are averaged; must "
+                      "be positive with that regularization.");
     prm.declare_entry("Tangent", "secant", Selection("secant|numerical consistent"),
                       "Tangent for implicit solvers: 'secant' (the damaged stiffness W W L of eq. "
                       "4.16, consistent only while undamaged or with isotropic damage inside the "
@@ -225,6 +229,10 @@ namespace fracas
     if (p.regularization == damage::Regularization::rescaling)
       require(p.reference_element_size > 0., path + "Reference element size",
               "must be positive with rescaling");
+    nonlocal_radius = prm.get_double("Nonlocal radius");
+    if (p.regularization == damage::Regularization::staggered_nonlocal)
+      require(nonlocal_radius > 0., path + "Nonlocal radius",
+              "must be positive with Regularization = staggered nonlocal");
     p.numerical_tangent = prm.get("Tangent") == "numerical consistent";
     p.erosion_threshold = prm.get_double("Erosion threshold");
     require(p.erosion_threshold > 0., path + "Erosion threshold", "must be positive");
@@ -309,6 +317,24 @@ namespace fracas
   bool OrthotropicDamage<dim>::point_failed(dealii::ArrayView<const double> state) const
   {
     return model().point_failed(state.data());
+  }
+
+  template <int dim>
+  NonlocalRequest OrthotropicDamage<dim>::nonlocal_request() const
+  {
+    // The hook of OrthotropicDamageModel (eq. 4.45): the neighbours' softening strains k_s#
+    // (state softening + #) averaged into nonlocal_neighbour_share + #, alpha*_II into
+    // nonlocal_self_weight.
+    using S = damage::OrthotropicDamageModel;
+    NonlocalRequest r;
+    if (parameters.regularization != damage::Regularization::staggered_nonlocal)
+      return r;
+    r.enabled     = true;
+    r.radius      = nonlocal_radius;
+    r.field       = {S::softening, S::softening + 1, S::softening + 2};
+    r.self_weight = S::nonlocal_self_weight;
+    r.share       = S::nonlocal_neighbour_share;
+    return r;
   }
 
   template class OrthotropicDamage<2>;

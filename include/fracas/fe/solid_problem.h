@@ -47,6 +47,9 @@ namespace fracas
   };
 
   template <int dim>
+  class NonlocalPointField;
+
+  template <int dim>
   class SolidProblem
   {
   public:
@@ -140,6 +143,10 @@ namespace fracas
     std::string                                      output_directory;
     dealii::ConditionalOStream                       pcout;
     mutable dealii::TimerOutput                      timer;
+
+    /** The staggered nonlocal operator, built at the end of setup() only when the material's
+        nonlocal_request() asks for it (null otherwise). */
+    std::unique_ptr<NonlocalPointField<dim>> nonlocal;
 
     unsigned int n_cells_global() const { return triangulation.n_global_active_cells(); }
     unsigned int n_quadrature_points() const { return n_q; }

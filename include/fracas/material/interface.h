@@ -35,6 +35,20 @@ namespace fracas
     PlaneCondition plane = PlaneCondition::three_d;
   };
 
+  /** What a material asks of the mesh-level staggered nonlocal operator
+      (include/fracas/fe/staggered_nonlocal.h, seed eqs. 4.41-4.45). Default: nothing, and the
+      operator is not built. When enabled, before each step the operator writes, for every point
+      I, committed[self_weight] = alpha*_II and committed[share + i] = sum_{J != I} alpha*_IJ
+      committed_J[field[i]] for each index i of field (a scalar or the components of a tensor). */
+  struct NonlocalRequest
+  {
+    bool                      enabled = false;
+    double                    radius  = 0.; ///< R of the bell kernel (m), eq. 4.41
+    std::vector<unsigned int> field;        ///< state indices averaged over the neighbours
+    unsigned int              self_weight = 0; ///< state index receiving alpha*_II
+    unsigned int              share       = 0; ///< first of field.size() state indices receiving the shares
+  };
+
   template <int dim>
   struct MaterialInputs
   {
@@ -114,6 +128,10 @@ namespace fracas
     virtual double density() const = 0;
     /** Undamaged elastic stiffness in the global frame (for time steps and hourglass control). */
     virtual dealii::SymmetricTensor<4, dim> elastic_stiffness() const = 0;
+
+    /** Whether (and on which state variables) the material needs the staggered nonlocal
+        operator; the default asks for none, so a run pays only for what its .prm asks for. */
+    virtual NonlocalRequest nonlocal_request() const { return {}; }
 
     /** Whether a point with these internal variables has failed (element erosion). */
     virtual bool point_failed(dealii::ArrayView<const double> /*state*/) const { return false; }

@@ -30,6 +30,9 @@ namespace fracas
     double density() const override { return parameters.density; }
     dealii::SymmetricTensor<4, dim> elastic_stiffness() const override;
     bool point_failed(dealii::ArrayView<const double> state) const override;
+    /** With Regularization = staggered nonlocal: radius "Nonlocal radius", field softening + #
+        (3 components), self weight and shares at the hook of OrthotropicDamageModel. */
+    NonlocalRequest nonlocal_request() const override;
 
     /** The point-level engine (after initialize()). */
     const damage::OrthotropicDamageModel &model() const;
@@ -41,6 +44,7 @@ namespace fracas
 
   private:
     damage::OrthotropicDamageParameters             parameters;
+    double                                          nonlocal_radius = 0.;
     std::unique_ptr<damage::OrthotropicDamageModel> engine;
   };
 

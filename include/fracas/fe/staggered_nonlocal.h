@@ -1,0 +1,94 @@
+#pragma once
+// The staggered nonlocal operator on a quadrature-point field (seed §4.3.1, eqs. 4.41-4.45,
+// seed_notes item 5), generic over the field: a scalar or the components of a tensor, given as
+// indices into the points' state vectors (Ch. 4 applies it to the softening strains, Ch. 2 to
+// the strain increment).
+//
+// For a point I with neighbourhood N(I) = {J : |x_I - x_J| < R} (I itself included, eq. 4.43):
+//   alpha*_IJ = alpha(r_IJ) / sum_{K in N(I)} alpha(r_IK),   alpha: bell kernel (eq. 4.41)
+// normalized over the points that exist (eq. 4.42), which handles boundaries, and
+//   <f>_I = alpha*_II f_I(current) + sum_{J != I} alpha*_IJ  _n f_J        (eqs. 4.44-4.45)
+// with the neighbours' values from the last converged step. The operator computes the
+// self weight alpha*_II and the share sum_{J != I} alpha*_IJ _n f_J; the point's own current
+// value is combined by whoever evaluates the point (the material, at the hook).
+//
+// Built once: the points' positions are binned in a uniform grid of cell size R, so each
+// neighbour search visits 3^dim bins (never all pairs). Across MPI ranks: every rank publishes
+// the bounding box of its points; each rank sends, once, the positions of its points within R of
+// another rank's box, and then, every step, their values (ghost quadrature points). The weights
+// are stored per point (CSR) and reused every step.
+#include <deal.II/base/point.h>
+
+#include <fracas/material/interface.h>
+
+#include <mpi.h>
+
+#include <vector>
+
+namespace fracas
+{
+  template <int dim>
+  class StaggeredNonlocal
+  {
+  public:
+    /** positions: the locally owned points (each rank its own). Collective over comm. */
+    StaggeredNonlocal(MPI_Comm comm, const std::vector<dealii::Point<dim>> &positions, double R);
+
+    unsigned int n_owned() const { return n_local; }
+    unsigned int n_ghosts() const { return ghost_positions.size(); }
+    double       radius() const { return R; }
+
+    /** alpha*_II of owned point i. */
+    double self_weight(unsigned int i) const { return self[i]; }
+    /** Neighbours J != I of owned point i: indices (< n_owned: owned, else n_owned + ghost) and
+        weights alpha*_IJ. */
+    void neighbours(unsigned int i, std::vector<unsigned int> &index, std::vector<double> &weight) const;
+
+    /** The staggered step for a field of n_comp components per point. values: the owned points'
+        last converged values, [point][component]. Writes self weights [point] and shares
+        [point][component]. Collective (exchanges the ghost values). */
+    void apply(const std::vector<double> &values, unsigned int n_comp, std::vector<double> &self_weights,
+               std::vector<double> &shares) const;
+
+    /** The full nonlocal average <f>_I = alpha*_II f_I + share_I when every point's current value
+        equals its converged one (for tests and post-processing). Collective. */
+    std::vector<double> average(const std::vector<double> &values, unsigned int n_comp) const;
+
+    /** Ghost values of a field [ghost][component] (collective). */
+    std::vector<double> exchange(const std::vector<double> &values, unsigned int n_comp) const;
+
+  private:
+    MPI_Comm                           comm;
+    double                             R;
+    unsigned int                       n_local = 0;
+    std::vector<dealii::Point<dim>>    ghost_positions;
+    // Exchange pattern: per neighbour rank, the owned points sent / ghosts received (contiguous).
+    std::vector<int>                        send_ranks, recv_ranks;
+    std::vector<std::vector<unsigned int>>  send_points;
+    std::vector<unsigned int>               recv_offset, recv_count;
+    // CSR over owned points, J != I.
+    std::vector<unsigned int> row, col;
+    std::vector<double>       weight, self;
+  };
+
+  /** The operator bound to the points' state vectors as a material's NonlocalRequest asks:
+      update() reads committed[field[i]] of every owned point, and writes
+      committed[self_weight] = alpha*_II and committed[share + i] = the neighbours' share. Built
+      by SolidProblem::setup() only when the request is enabled; update() is the pre-pass of
+      SolidProblem::internal_force(). */
+  template <int dim>
+  class NonlocalPointField
+  {
+  public:
+    NonlocalPointField(MPI_Comm comm, const std::vector<dealii::Point<dim>> &positions,
+                       std::vector<std::vector<double> *> committed, const NonlocalRequest &request);
+    void                          update();
+    const StaggeredNonlocal<dim> &op() const { return nonlocal; }
+
+  private:
+    StaggeredNonlocal<dim>             nonlocal;
+    std::vector<std::vector<double> *> committed;
+    NonlocalRequest                    request;
+    std::vector<double>                values, self_weights, shares;
+  };
+} // namespace fracas

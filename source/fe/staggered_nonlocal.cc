@@ -1,0 +1,295 @@
+// The staggered nonlocal operator (seed eqs. 4.41-4.45): neighbour sets by binning, normalized
+// bell-kernel weights (eq. 4.42, computed with damage::bell_weight of eq. 4.41), ghost
+// quadrature points across MPI ranks. See include/fracas/fe/staggered_nonlocal.h.
+#include <fracas/fe/staggered_nonlocal.h>
+#include <fracas/material/nonlocal_kernel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+namespace fracas
+{
+  namespace
+  {
+    template <int dim>
+    double distance_to_box(const dealii::Point<dim> &x, const double *lo, const double *hi)
+    {
+      double d2 = 0;
+      for (int d = 0; d < dim; ++d)
+        {
+          const double e = std::max({lo[d] - x[d], 0., x[d] - hi[d]});
+          d2 += e * e;
+        }
+      return std::sqrt(d2);
+    }
+  } // namespace
+
+  template <int dim>
+  StaggeredNonlocal<dim>::StaggeredNonlocal(MPI_Comm comm, const std::vector<dealii::Point<dim>> &x,
+                                            const double R)
+    : comm(comm)
+    , R(R)
+    , n_local(x.size())
+  {
+    if (!(R > 0.) || !std::isfinite(R))
+      throw std::invalid_argument("the nonlocal radius must be positive and finite, got " + std::to_string(R));
+    int rank = 0, n_ranks = 1;
+    MPI_Comm_rank(comm, &rank);
+    MPI_Comm_size(comm, &n_ranks);
+
+    // ---- ghost points: owned points within R of another rank's bounding box --------------
+    std::vector<double> box(2 * dim), boxes(2 * dim * n_ranks);
+    for (int d = 0; d < dim; ++d)
+      {
+        box[d]       = std::numeric_limits<double>::max();
+        box[dim + d] = -std::numeric_limits<double>::max();
+      }
+    for (const auto &p : x)
+      for (int d = 0; d < dim; ++d)
+        {
+          box[d]       = std::min(box[d], p[d]);
+          box[dim + d] = std::max(box[dim + d], p[d]);
+        }
+    MPI_Allgather(box.data(), 2 * dim, MPI_DOUBLE, boxes.data(), 2 * dim, MPI_DOUBLE, comm);
+    std::vector<int>                       send_count(n_ranks, 0), recv_counts(n_ranks, 0);
+    std::vector<std::vector<unsigned int>> to_send(n_ranks);
+    for (int r = 0; r < n_ranks; ++r)
+      if (r != rank && boxes[2 * dim * r] <= boxes[2 * dim * r + dim]) // rank r has points
+        {
+          for (unsigned int i = 0; i < n_local; ++i)
+            if (distance_to_box<dim>(x[i], &boxes[2 * dim * r], &boxes[2 * dim * r + dim]) < R)
+              to_send[r].push_back(i);
+          send_count[r] = to_send[r].size();
+        }
+    MPI_Alltoall(send_count.data(), 1, MPI_INT, recv_counts.data(), 1, MPI_INT, comm);
+    for (int r = 0; r < n_ranks; ++r)
+      {
+        if (send_count[r] > 0)
+          {
+            send_ranks.push_back(r);
+            send_points.push_back(to_send[r]);
+          }
+        if (recv_counts[r] > 0)
+          {
+            recv_ranks.push_back(r);
+            recv_offset.push_back(ghost_positions.size());
+            recv_count.push_back(recv_counts[r]);
+            ghost_positions.resize(ghost_positions.size() + recv_counts[r]);
+          }
+      }
+    {
+      std::vector<MPI_Request>         requests;
+      std::vector<std::vector<double>> send_buffers(send_ranks.size());
+      std::vector<double>              recv_buffer(ghost_positions.size() * dim);
+      for (unsigned int k = 0; k < recv_ranks.size(); ++k)
+        {
+          requests.emplace_back();
+          MPI_Irecv(&recv_buffer[recv_offset[k] * dim], recv_count[k] * dim, MPI_DOUBLE,
+                    recv_ranks[k], 4401, comm, &requests.back());
+        }
+      for (unsigned int k = 0; k < send_ranks.size(); ++k)
+        {
+          for (const unsigned int i : send_points[k])
+            for (int d = 0; d < dim; ++d)
+              send_buffers[k].push_back(x[i][d]);
+          requests.emplace_back();
+          MPI_Isend(send_buffers[k].data(), send_buffers[k].size(), MPI_DOUBLE, send_ranks[k],
+                    4401, comm, &requests.back());
+        }
+      MPI_Waitall(requests.size(), requests.data(), MPI_STATUSES_IGNORE);
+      for (unsigned int g = 0; g < ghost_positions.size(); ++g)
+        for (int d = 0; d < dim; ++d)
+          ghost_positions[g][d] = recv_buffer[g * dim + d];
+    }
+
+    // ---- bins of size R over owned + ghost points ------------------------------------------
+    const unsigned int n_all = n_local + ghost_positions.size();
+    const auto         pos   = [&](const unsigned int j) -> const dealii::Point<dim> & {
+      return j < n_local ? x[j] : ghost_positions[j - n_local];
+    };
+    double lo[3] = {0, 0, 0};
+    if (n_all > 0)
+      for (int d = 0; d < dim; ++d)
+        {
+          lo[d] = pos(0)[d];
+          for (unsigned int j = 1; j < n_all; ++j)
+            lo[d] = std::min(lo[d], pos(j)[d]);
+        }
+    const auto key = [&](const long *b) {
+      long k = 0;
+      for (int d = 0; d < dim; ++d)
+        k = k * 2000003L + b[d];
+      return k;
+    };
+    const auto bin_of = [&](const dealii::Point<dim> &p, long *b) {
+      for (int d = 0; d < dim; ++d)
+        b[d] = static_cast<long>(std::floor((p[d] - lo[d]) / R));
+    };
+    std::unordered_map<long, std::vector<unsigned int>> bins;
+    bins.reserve(n_all);
+    for (unsigned int j = 0; j < n_all; ++j)
+      {
+        long b[3];
+        bin_of(pos(j), b);
+        bins[key(b)].push_back(j);
+      }
+
+    // ---- normalized weights, eq. 4.42, over the points that exist -------------------------
+    row.assign(1, 0);
+    self.resize(n_local);
+    std::vector<unsigned int> idx;
+    std::vector<double>       w;
+    for (unsigned int i = 0; i < n_local; ++i)
+      {
+        long b[3], c[3];
+        bin_of(x[i], b);
+        idx.clear();
+        w.clear();
+        double       sum = 0., w_self = 0.;
+        const int    n_cells = dim == 2 ? 9 : 27;
+        for (int n = 0; n < n_cells; ++n)
+          {
+            int m = n;
+            for (int d = 0; d < dim; ++d)
+              {
+                c[d] = b[d] + (m % 3) - 1;
+                m /= 3;
+              }
+            const auto it = bins.find(key(c));
+            if (it == bins.end())
+              continue;
+            for (const unsigned int j : it->second)
+              {
+                const double r = x[i].distance(pos(j));
+                if (r >= R)
+                  continue;
+                const double a = damage::bell_weight(r, R); // eq. 4.41
+                sum += a;
+                if (j == i)
+                  w_self = a;
+                else
+                  {
+                    idx.push_back(j);
+                    w.push_back(a);
+                  }
+              }
+          }
+        // sum >= alpha(0) = 1: the point itself is always in its neighbourhood (eq. 4.43).
+        self[i] = w_self / sum;
+        for (unsigned int k = 0; k < idx.size(); ++k)
+          {
+            col.push_back(idx[k]);
+            weight.push_back(w[k] / sum);
+          }
+        row.push_back(col.size());
+      }
+  }
+
+  template <int dim>
+  void StaggeredNonlocal<dim>::neighbours(const unsigned int i, std::vector<unsigned int> &index,
+                                          std::vector<double> &w) const
+  {
+    index.assign(col.begin() + row[i], col.begin() + row[i + 1]);
+    w.assign(weight.begin() + row[i], weight.begin() + row[i + 1]);
+  }
+
+  template <int dim>
+  std::vector<double> StaggeredNonlocal<dim>::exchange(const std::vector<double> &values,
+                                                       const unsigned int n_comp) const
+  {
+    if (values.size() != std::size_t(n_local) * n_comp)
+      throw std::invalid_argument("StaggeredNonlocal: values must have n_owned x n_comp entries");
+    std::vector<double>              ghosts(ghost_positions.size() * n_comp);
+    std::vector<std::vector<double>> send_buffers(send_ranks.size());
+    std::vector<MPI_Request>         requests;
+    requests.reserve(recv_ranks.size() + send_ranks.size());
+    for (unsigned int k = 0; k < recv_ranks.size(); ++k)
+      {
+        requests.emplace_back();
+        MPI_Irecv(&ghosts[recv_offset[k] * n_comp], recv_count[k] * n_comp, MPI_DOUBLE,
+                  recv_ranks[k], 4402, comm, &requests.back());
+      }
+    for (unsigned int k = 0; k < send_ranks.size(); ++k)
+      {
+        send_buffers[k].reserve(send_points[k].size() * n_comp);
+        for (const unsigned int i : send_points[k])
+          for (unsigned int c = 0; c < n_comp; ++c)
+            send_buffers[k].push_back(values[i * n_comp + c]);
+        requests.emplace_back();
+        MPI_Isend(send_buffers[k].data(), send_buffers[k].size(), MPI_DOUBLE, send_ranks[k], 4402,
+                  comm, &requests.back());
+      }
+    MPI_Waitall(requests.size(), requests.data(), MPI_STATUSES_IGNORE);
+    return ghosts;
+  }
+
+  template <int dim>
+  void StaggeredNonlocal<dim>::apply(const std::vector<double> &values, const unsigned int n_comp,
+                                     std::vector<double> &self_weights,
+                                     std::vector<double> &shares) const
+  {
+    const std::vector<double> ghosts = exchange(values, n_comp);
+    self_weights                     = self;
+    shares.assign(std::size_t(n_local) * n_comp, 0.);
+    for (unsigned int i = 0; i < n_local; ++i)
+      for (unsigned int k = row[i]; k < row[i + 1]; ++k)
+        {
+          const unsigned int j = col[k];
+          const double      *v = j < n_local ? &values[j * n_comp] : &ghosts[(j - n_local) * n_comp];
+          for (unsigned int c = 0; c < n_comp; ++c)
+            shares[i * n_comp + c] += weight[k] * v[c]; // eq. 4.45, J != I at step n
+        }
+  }
+
+  template <int dim>
+  std::vector<double> StaggeredNonlocal<dim>::average(const std::vector<double> &values,
+                                                      const unsigned int n_comp) const
+  {
+    std::vector<double> s, share;
+    apply(values, n_comp, s, share);
+    for (unsigned int i = 0; i < n_local; ++i)
+      for (unsigned int c = 0; c < n_comp; ++c)
+        share[i * n_comp + c] += s[i] * values[i * n_comp + c];
+    return share;
+  }
+
+  template <int dim>
+  NonlocalPointField<dim>::NonlocalPointField(MPI_Comm comm,
+                                              const std::vector<dealii::Point<dim>> &positions,
+                                              std::vector<std::vector<double> *> committed,
+                                              const NonlocalRequest &request)
+    : nonlocal(comm, positions, request.radius)
+    , committed(std::move(committed))
+    , request(request)
+  {
+    if (this->committed.size() != positions.size())
+      throw std::invalid_argument("NonlocalPointField: one state vector per position expected");
+  }
+
+  template <int dim>
+  void NonlocalPointField<dim>::update()
+  {
+    const unsigned int nc = request.field.size();
+    values.resize(committed.size() * nc);
+    for (unsigned int i = 0; i < committed.size(); ++i)
+      for (unsigned int c = 0; c < nc; ++c)
+        values[i * nc + c] = (*committed[i])[request.field[c]];
+    nonlocal.apply(values, nc, self_weights, shares);
+    for (unsigned int i = 0; i < committed.size(); ++i)
+      {
+        std::vector<double> &s = *committed[i];
+        s[request.self_weight] = self_weights[i];
+        for (unsigned int c = 0; c < nc; ++c)
+          s[request.share + c] = shares[i * nc + c];
+      }
+  }
+
+  template class StaggeredNonlocal<2>;
+  template class StaggeredNonlocal<3>;
+  template class NonlocalPointField<2>;
+  template class NonlocalPointField<3>;
+} // namespace fracas

@@ -1,0 +1,169 @@
+// The staggered nonlocal operator (include/fracas/fe/staggered_nonlocal.h, seed eqs. 4.41-4.45)
+// on the Gauss points of a distributed mesh. Run with 1 rank (unit) and 2 ranks (mpi): every
+// check holds on each rank's points, and the distributed values are compared with a serial
+// operator over all points of the mesh built on every rank.
+#define BOOST_TEST_MODULE staggered nonlocal operator
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/quadrature_lib.h>
+#include <deal.II/distributed/tria.h>
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
+#include <deal.II/grid/tria.h>
+
+#include <fracas/fe/staggered_nonlocal.h>
+#include <fracas/material/nonlocal_kernel.h>
+
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace dealii;
+
+namespace
+{
+  struct MPIFixture
+  {
+    MPIFixture()
+    {
+      static int    argc    = 1;
+      static char   name[]  = "nonlocal_operator";
+      static char  *argv_[] = {name, nullptr};
+      static char **argv    = argv_;
+      static Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
+    }
+  };
+
+  /** Gauss points (2 x 2, or 1: the centres) of the owned cells of the rectangle [0,2]x[0,1]
+      on a 20 x 10 mesh, optionally distorted by a smooth mapping (irregular point sets). */
+  std::vector<Point<2>> gauss_points(MPI_Comm comm, const bool owned_only, const unsigned int n_gauss = 2,
+                                     const bool distorted = true)
+  {
+    Triangulation<2> serial;
+    GridGenerator::subdivided_hyper_rectangle(serial, {20, 10}, Point<2>(0, 0), Point<2>(2, 1));
+    if (distorted)
+      GridTools::transform([](const Point<2> &p) { return Point<2>(p[0] + 0.03 * std::sin(3 * p[1]), p[1] + 0.02 * std::sin(5 * p[0])); }, serial);
+    parallel::distributed::Triangulation<2> tria(comm);
+    tria.copy_triangulation(serial);
+    FE_Q<2>       fe(1);
+    QGauss<2>     q(n_gauss);
+    FEValues<2>   fv(fe, q, update_quadrature_points);
+    std::vector<Point<2>> x;
+    for (const auto &cell : tria.active_cell_iterators())
+      if (!owned_only || cell->is_locally_owned())
+        {
+          fv.reinit(cell);
+          for (unsigned int k = 0; k < q.size(); ++k)
+            x.push_back(fv.quadrature_point(k));
+        }
+    return x;
+  }
+
+  const double R = 0.27;
+} // namespace
+
+BOOST_GLOBAL_FIXTURE(MPIFixture);
+
+BOOST_AUTO_TEST_CASE(weights_sum_to_one_and_vanish_beyond_R)
+{
+  const auto                           x = gauss_points(MPI_COMM_WORLD, true);
+  const fracas::StaggeredNonlocal<2>   op(MPI_COMM_WORLD, x, R);
+  // Brute-force reference over all points of the mesh (built serially on this rank).
+  const auto                           all = gauss_points(MPI_COMM_SELF, false);
+  std::vector<unsigned int>            idx;
+  std::vector<double>                  w;
+  unsigned int                         n_ghost_used = 0;
+  for (unsigned int i = 0; i < op.n_owned(); ++i)
+    {
+      op.neighbours(i, idx, w);
+      double sum = op.self_weight(i);
+      for (const double a : w)
+        sum += a;
+      BOOST_TEST(std::abs(sum - 1.) < 1e-12);
+      // Exactly the points of the mesh within R (eq. 4.43), with weights alpha / sum alpha.
+      unsigned int n_within = 0;
+      double       total    = 0;
+      for (const auto &y : all)
+        if (x[i].distance(y) < R)
+          {
+            ++n_within;
+            total += fracas::damage::bell_weight(x[i].distance(y), R);
+          }
+      BOOST_TEST(idx.size() + 1 == n_within);
+      BOOST_TEST(std::abs(op.self_weight(i) - 1. / total) < 1e-12);
+      for (unsigned int k = 0; k < idx.size(); ++k)
+        {
+          BOOST_TEST(w[k] > 0.);
+          n_ghost_used += idx[k] >= op.n_owned();
+        }
+    }
+  // With 2 ranks some neighbours are ghosts: the exchange is exercised.
+  if (Utilities::MPI::n_mpi_processes(MPI_COMM_WORLD) > 1)
+    BOOST_TEST(Utilities::MPI::sum(n_ghost_used, MPI_COMM_WORLD) > 0u);
+  // A point beyond R of all others: it is its own neighbourhood (weight 1).
+  const fracas::StaggeredNonlocal<2> lone(MPI_COMM_SELF, {Point<2>(0, 0), Point<2>(R, 0)}, R);
+  BOOST_TEST(lone.self_weight(0) == 1.);
+  BOOST_TEST(lone.self_weight(1) == 1.);
+}
+
+BOOST_AUTO_TEST_CASE(linear_field_is_reproduced_away_from_boundaries)
+{
+  // Cell centres of a uniform mesh: the neighbourhood of an interior point is point-symmetric,
+  // so the normalized weights reproduce a linear field exactly.
+  const auto                         x = gauss_points(MPI_COMM_WORLD, true, 1, false);
+  const fracas::StaggeredNonlocal<2> op(MPI_COMM_WORLD, x, R);
+  // A two-component field (as for a tensor): f = (1 + 2x - 3y, -0.5 + x + 4y).
+  std::vector<double> f;
+  for (const auto &p : x)
+    {
+      f.push_back(1. + 2. * p[0] - 3. * p[1]);
+      f.push_back(-0.5 + p[0] + 4. * p[1]);
+    }
+  const auto   avg = op.average(f, 2);
+  unsigned int interior = 0, boundary_off = 0;
+  for (unsigned int i = 0; i < x.size(); ++i)
+    {
+      const double d = std::min({x[i][0], 2. - x[i][0], x[i][1], 1. - x[i][1]});
+      const double e = std::max(std::abs(avg[2 * i] - f[2 * i]), std::abs(avg[2 * i + 1] - f[2 * i + 1]));
+      if (d > R)
+        {
+          ++interior;
+          BOOST_TEST(e < 1e-12);
+        }
+      else if (d < 0.06 && e > 1e-2)
+        ++boundary_off; // one-sided neighbourhood: the average is biased (weights renormalized)
+    }
+  BOOST_TEST(Utilities::MPI::sum(interior, MPI_COMM_WORLD) >= 50u);
+  BOOST_TEST(Utilities::MPI::sum(boundary_off, MPI_COMM_WORLD) > 0u);
+}
+
+BOOST_AUTO_TEST_CASE(distributed_equals_serial)
+{
+  // Distributed operator on the owned points vs one serial operator over all points.
+  const auto                         x   = gauss_points(MPI_COMM_WORLD, true);
+  const auto                         all = gauss_points(MPI_COMM_SELF, false);
+  const fracas::StaggeredNonlocal<2> op(MPI_COMM_WORLD, x, R);
+  const fracas::StaggeredNonlocal<2> serial(MPI_COMM_SELF, all, R);
+  const auto field = [](const Point<2> &p) { return std::sin(4 * p[0]) * std::exp(p[1]) + p[0] * p[1]; };
+  std::vector<double> f, g, s, share, s_all, share_all;
+  for (const auto &p : x)
+    f.push_back(field(p));
+  for (const auto &p : all)
+    g.push_back(field(p));
+  op.apply(f, 1, s, share);
+  serial.apply(g, 1, s_all, share_all);
+  double worst = 0;
+  for (unsigned int i = 0; i < x.size(); ++i)
+    {
+      unsigned int j = 0;
+      while (j < all.size() && all[j].distance(x[i]) > 1e-12)
+        ++j;
+      BOOST_REQUIRE(j < all.size());
+      worst = std::max({worst, std::abs(s[i] - s_all[j]), std::abs(share[i] - share_all[j])});
+    }
+  worst = Utilities::MPI::max(worst, MPI_COMM_WORLD);
+  BOOST_TEST(worst < 1e-13);
+  BOOST_TEST(Utilities::MPI::sum(static_cast<unsigned int>(x.size()), MPI_COMM_WORLD) == all.size());
+}
