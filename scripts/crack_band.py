@@ -86,7 +86,7 @@ def main():
                 "square elements (one element thick, width L/N, so h_e = sqrt(area) = L/N), plane "
                 "stress, nu = 0, E = 30 GPa, f_t = 3 MPa (onset 1e-4), bilinear law, G_f = 100 J/m^2 "
                 "with h_ref = 25 mm (failure strain 2.667e-3); full 2x2 Gauss quadrature. The element "
-                "with its left edge at L/2 is 1 %% narrower (geometric weakness). Loading: explicit "
+                "with its left edge at L/2 is 1 % narrower (geometric weakness). Loading: explicit "
                 "central differences, end velocity 0.03 m/s with the matching uniform-strain initial "
                 "velocity (no wave launched), 4 ms (about 140 wave transits), mass damping 1000 1/s. "
                 "Staggered nonlocal: R = 15/16 h_ref = 23.44 mm (the 1D bell kernel integrates to "
@@ -107,8 +107,12 @@ def main():
                 (100 * max(abs(r - 1) for r in res)))
         f.write("- staggered nonlocal: spread across meshes (max - min) / mean = %.2f %% (target 5 %%)\n" %
                 (100 * (max(nl) - min(nl)) / (sum(nl) / len(nl))))
-        f.write("- none: from %.4f (N = %d) to %.4f (N = %d), proportional to the element size "
-                "(D/A = h_e G_f / h_ref)\n" % (no[0], elements[0], no[-1], elements[-1]))
+        f.write("- none: from %.4f (N = %d) to %.4f (N = %d); the local law gives D/A = h_e G_f / h_ref "
+                "while the run stays quasi-static (see the energy-balance errors below)\n" % (no[0], elements[0], no[-1], elements[-1]))
+        f.write("\nLargest energy-balance error of each run:\n\n| N | " + " | ".join(METHODS) +
+                " |\n|---|" + "---|" * len(METHODS) + "\n")
+        for n in elements:
+            f.write("| %d | " % n + " | ".join("%.2e" % by[(m, n)]["energy_error"] for m in METHODS) + " |\n")
         f.write("\n![crack band](crack_band.png)\n")
 
 
