@@ -229,10 +229,9 @@ namespace fracas
     if (p.regularization == damage::Regularization::rescaling)
       require(p.reference_element_size > 0., path + "Reference element size",
               "must be positive with rescaling");
+    // Checked in nonlocal_request(), i.e. when a mesh asks for the operator: a material point
+    // alone (unit tests) may run the nonlocal hook without a radius.
     nonlocal_radius = prm.get_double("Nonlocal radius");
-    if (p.regularization == damage::Regularization::staggered_nonlocal)
-      require(nonlocal_radius > 0., path + "Nonlocal radius",
-              "must be positive with Regularization = staggered nonlocal");
     p.numerical_tangent = prm.get("Tangent") == "numerical consistent";
     p.erosion_threshold = prm.get_double("Erosion threshold");
     require(p.erosion_threshold > 0., path + "Erosion threshold", "must be positive");
@@ -329,6 +328,8 @@ namespace fracas
     NonlocalRequest r;
     if (parameters.regularization != damage::Regularization::staggered_nonlocal)
       return r;
+    require(nonlocal_radius > 0., path + "Nonlocal radius",
+            "must be positive with Regularization = staggered nonlocal");
     r.enabled     = true;
     r.radius      = nonlocal_radius;
     r.field       = {S::softening, S::softening + 1, S::softening + 2};
