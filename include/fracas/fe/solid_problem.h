@@ -48,6 +48,9 @@ namespace fracas
   };
 
   template <int dim>
+  class NonlocalPointField;
+
+  template <int dim>
   class SolidProblem
   {
   public:
@@ -158,6 +161,10 @@ namespace fracas
     std::vector<std::unique_ptr<OutputWriter<dim>>>  writers;
     dealii::ConditionalOStream                       pcout;
     mutable dealii::TimerOutput                      timer;
+
+    /** The staggered nonlocal operator, built at the end of setup() only when the material's
+        nonlocal_request() asks for it (null otherwise). */
+    std::unique_ptr<NonlocalPointField<dim>> nonlocal;
 
     unsigned int n_cells_global() const { return triangulation.n_global_active_cells(); }
     unsigned int n_quadrature_points() const { return n_q; }
