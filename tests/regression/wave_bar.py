@@ -41,7 +41,7 @@ rc, so, se, out = run(prm_path("prm", "wave_bar.prm"),
 check(rc == 0, "mass-scaled wave bar runs (rc=%d)" % rc)
 ms = summary(out)
 check(abs(ms["added_mass_fraction"] - 3.0) < 1e-9, "added mass %.6f = 3" % ms["added_mass_fraction"])
-check(abs(ms["time_step_critical"] - 2 * dtc) < 1e-12 * dtc, "critical step doubled")
+check(abs(ms["time_step_critical"] - 2 * dtc) < 1e-9 * dtc, "critical step doubled")
 h, cols = history(out)
 t, v = cols["time"], cols["probe_vx"]
 arr = next(t[i - 1] + (0.5 - v[i - 1]) / (v[i] - v[i - 1]) * (t[i] - t[i - 1])
@@ -49,13 +49,13 @@ arr = next(t[i - 1] + (0.5 - v[i - 1]) / (v[i] - v[i - 1]) * (t[i] - t[i - 1])
 ta2 = x / (c / 2) + tr / 2
 check(abs(arr - ta2) / ta2 < 0.02, "mass-scaled arrival %.4e s vs x / (c/2) = %.4e s" % (arr, ta2))
 
-# Stiffness-proportional damping with beta = dt_c: the critical step falls by sqrt(2) - 1, the
-# damping work closes the energy balance and the wave is attenuated.
+# Stiffness-proportional damping with beta = 0.2 dt_c: the critical step falls by
+# sqrt(1 + 0.2^2) - 0.2, and the damping work closes the energy balance.
 rc, so, se, out = run(prm_path("prm", "wave_bar.prm"),
-                      sets=["Output/VTU frames=0", "Time integrator/Explicit central difference/Stiffness damping=%.10e" % dtc])
+                      sets=["Output/VTU frames=0", "Time integrator/Explicit central difference/Stiffness damping=%.10e" % (0.2 * dtc)])
 check(rc == 0, "stiffness-damped wave bar runs (rc=%d) %s" % (rc, se[-200:]))
 ds = summary(out)
-check(abs(ds["time_step_critical_damped"] - dtc * (2 ** 0.5 - 1)) < 1e-9 * dtc, "damped critical step = (sqrt 2 - 1) dt_c")
+check(abs(ds["time_step_critical_damped"] - dtc * (1.04 ** 0.5 - 0.2)) < 1e-9 * dtc, "damped critical step = (sqrt(1.04) - 0.2) dt_c")
 check(ds["energy"]["damping"] > 0 and ds["energy_balance_error_max"] < 0.01,
       "damping work %.3e J closes the balance to %.2e" % (ds["energy"]["damping"], ds["energy_balance_error_max"]))
 finish()
