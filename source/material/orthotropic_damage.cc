@@ -3,6 +3,7 @@
 #include <deal.II/base/utilities.h>
 
 #include <fracas/core/input_error.h>
+#include <fracas/material/elastic_constants_source.h>
 #include <fracas/material/orthotropic_damage.h>
 
 #include <cmath>
@@ -73,6 +74,19 @@ namespace fracas
                       "nu12, nu13, nu23 (nu_ji / E_j = nu_ij / E_i); dimensionless.");
     prm.declare_entry("Shear moduli", "12.5e9, 12.5e9, 12.5e9", List(Double(0.), 3, 3),
                       "G23, G13, G12 (Pa).");
+    {
+      // Seed §4.2: L from direct homogenization of a unit cell instead of typed constants.
+      const auto       &sources = ElasticConstantsRegistry::instance();
+      const std::string names   = sources.selection();
+      prm.declare_entry("Elastic constants", "typed",
+                        Selection(names.empty() ? std::string("typed") : "typed|" + names),
+                        "'typed': Young's moduli, Poisson's ratios and Shear moduli above. "
+                        "Otherwise the name of a source (e.g. 'unit cell': periodic "
+                        "homogenization of the cell described in the subsection of that name, "
+                        "whose axes are the material axes); the typed constants are then "
+                        "ignored. Available: " + (names.empty() ? std::string("none linked in") : names));
+      sources.declare_all(prm);
+    }
     prm.declare_entry("Material axis angle", "0", Double(-360., 360.),
                       "2D: angle of material axis 1 from the global x axis, counter-clockwise "
                       "(degrees). Material axis 3 is the global z axis.");
@@ -145,6 +159,19 @@ namespace fracas
     p.young   = read3(prm, "Young's moduli");
     p.poisson = read3(prm, "Poisson's ratios");
     p.shear   = read3(prm, "Shear moduli");
+    if (const std::string source = prm.get("Elastic constants"); source != "typed")
+      {
+        const auto &sources = ElasticConstantsRegistry::instance();
+        auto        s       = sources.create(source, path + "Elastic constants");
+        const std::string sub = ElasticConstantsRegistry::subsection_name(source);
+        prm.enter_subsection(sub);
+        const OrthotropicConstants c = s->constants(prm, path + sub, dim);
+        prm.leave_subsection();
+        p.young   = Eigen::Vector3d(c.E[0], c.E[1], c.E[2]);
+        p.poisson = Eigen::Vector3d(c.nu[0], c.nu[1], c.nu[2]);
+        p.shear   = Eigen::Vector3d(c.G[0], c.G[1], c.G[2]);
+        elastic_constants_provenance = c.provenance;
+      }
     try
       {
         damage::orthotropic_stiffness_mandel(p.young, p.poisson, p.shear);

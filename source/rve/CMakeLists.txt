@@ -5,7 +5,8 @@ add_library(fracas_rve SHARED
   periodic_homogenization.cc
   homogenized_elastic.cc
   rve_driven.cc
-  homogenize_scene.cc)
+  homogenize_scene.cc
+  unit_cell_constants.cc)
 target_include_directories(fracas_rve PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(fracas_rve fracas_core Eigen3::Eigen)
 deal_ii_setup_target(fracas_rve)

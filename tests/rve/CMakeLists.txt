@@ -7,3 +7,7 @@ fracas_add_unit_test(rve_interface rve_interface.cc LIBS fracas_rve)
 add_test(NAME rve_homogenize_bad_input_exit_2
   COMMAND sh -c "out=$($<TARGET_FILE:fracas-homogenize> ${CMAKE_SOURCE_DIR}/prm/homogenize_bad_overlap.prm ${CMAKE_CURRENT_BINARY_DIR}/bad_out 2>&1); rc=$?; echo \"$out\"; echo rc=$rc; test $rc -eq 2 && echo \"$out\" | grep -q 'Scene/Homogenize/Inclusions: overlapping phases'")
 set_tests_properties(rve_homogenize_bad_input_exit_2 PROPERTIES LABELS "input;fast")
+# Issue 8 item 4: orthotropic damage with its elastic constants from a homogenized unit cell.
+fracas_add_unit_test(rve_damage_from_unit_cell damage_from_unit_cell.cc LIBS fracas_rve)
+# The test references nothing in fracas_rve by name (the source registers itself at load time).
+target_link_options(rve_damage_from_unit_cell PRIVATE -Wl,--no-as-needed)

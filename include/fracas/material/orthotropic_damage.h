@@ -42,9 +42,13 @@ namespace fracas
         a solver can check all cells with it before the first step. */
     double largest_admissible_element_size() const { return model().largest_admissible_element_size(); }
 
+    /** Where the elastic constants came from ("typed", or the source's one-line account). */
+    const std::string &elastic_constants_source() const { return elastic_constants_provenance; }
+
   private:
     damage::OrthotropicDamageParameters             parameters;
     double                                          nonlocal_radius = 0.;
+    std::string                                     elastic_constants_provenance = "typed";
     std::unique_ptr<damage::OrthotropicDamageModel> engine;
   };
 
