@@ -7,6 +7,7 @@
 #include <fracas/core/input_error.h>
 #include <fracas/core/scene.h>
 #include <fracas/hrsa/generator.h>
+#include <fracas/hrsa/hdf5_output.h>
 #include <fracas/hrsa/output.h>
 
 #include <cmath>
@@ -58,6 +59,9 @@ namespace fracas::hrsa
       prm.declare_entry("Volume fraction correction", "false", Bool(),
                         "Eq. (5.6): measure the voxel error on a first cell and regenerate with V_gen = V_act (1 + V_err).");
       prm.declare_entry("Write surface", "true", Bool(), "Write cell.ply (triangulated inclusions).");
+      prm.declare_entry("Write HDF5", "true", Bool(), "Also write the inclusion list as inclusions.h5 (one dataset per field).");
+      prm.declare_entry("Length unit", "1", dealii::Patterns::Anything(),
+                        "Unit of all lengths (Cell size, semi-axes, sieve sizes), recorded as the HDF5 'units' attributes.");
     }
 
     void parse_parameters(dealii::ParameterHandler &prm) override
@@ -102,6 +106,9 @@ namespace fracas::hrsa
       voxels                        = prm.get_integer("Voxel resolution");
       correction                    = prm.get_bool("Volume fraction correction");
       surface                       = prm.get_bool("Write surface");
+      hdf5                          = prm.get_bool("Write HDF5");
+      length_unit                   = prm.get("Length unit");
+      require(!length_unit.empty(), P + "Length unit", "must not be empty (use 1 for a dimensionless cell)");
       // Combinations.
       if (p.strategy != Strategy::sieve)
         {
@@ -135,6 +142,8 @@ namespace fracas::hrsa
       const std::string dir = ctx.output_directory.empty() ? std::string(".") : ctx.output_directory;
       std::filesystem::create_directories(dir);
       write_inclusions_csv(r.cell, dir + "/inclusions.csv");
+      if (hdf5)
+        write_inclusions_hdf5(r.cell, dir + "/inclusions.h5", length_unit);
       bool spheres = true;
       for (const auto &I : r.cell.inclusions)
         spheres = spheres && I.shape == Shape::sphere;
@@ -183,7 +192,8 @@ namespace fracas::hrsa
   private:
     GeneratorParameters p;
     int                 voxels = 64;
-    bool                correction = false, surface = true;
+    bool                correction = false, surface = true, hdf5 = true;
+    std::string         length_unit = "1";
   };
 } // namespace fracas::hrsa
 
