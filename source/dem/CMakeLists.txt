@@ -23,3 +23,11 @@ target_link_libraries(dem_throughput fracas_dem_engine)
 add_executable(fracas-dem-lab dem_lab_main.cc)
 target_link_libraries(fracas-dem-lab fracas_core fracas_dem)
 deal_ii_setup_target(fracas-dem-lab)
+
+# HDF5 state save/restore of a unit cell (hdf5_io.cc), beside the binary one. deal.II links the
+# OpenMPI build of HDF5, so the parallel build is preferred: one process must load one libhdf5.
+set(HDF5_PREFER_PARALLEL TRUE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(MPI REQUIRED COMPONENTS C) # the parallel hdf5.h includes mpi.h
+target_sources(fracas_dem_engine PRIVATE hdf5_io.cc)
+target_link_libraries(fracas_dem_engine HDF5::HDF5 MPI::MPI_C)

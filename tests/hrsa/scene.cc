@@ -76,7 +76,7 @@ BOOST_AUTO_TEST_CASE(scene_runs_and_is_reproducible)
   const auto        b = run_scene(body, "hrsa_scene_out2", s2);
   BOOST_TEST(a.size() > 100u);
   BOOST_TEST(a == b);
-  for (const char *f : {"phase_map.vtk", "cell.ply", "dem_packing.csv"})
+  for (const char *f : {"phase_map.vtk", "cell.ply", "dem_packing.csv", "inclusions.h5"})
     BOOST_TEST(std::filesystem::exists(std::string("hrsa_scene_out1/") + f));
   BOOST_TEST(s1.dump().find("achieved_fraction") != std::string::npos);
   fracas::Json s3;

@@ -130,6 +130,7 @@ namespace fracas::dem
     void rebuild_neighbour_list();
 
   private:
+    friend struct UnitCellHdf5; // HDF5 save/restore (hdf5_io.cc) reads and writes the members
     void compute_forces();
     bool neighbour_list_outdated() const;
     void update_shift_table();
