@@ -17,3 +17,8 @@ set_property(GLOBAL APPEND PROPERTY FRACAS_PLUGIN_LIBS fracas_hrsa)
 add_executable(hrsa_study ${CMAKE_SOURCE_DIR}/benchmarks/hrsa_study.cc)
 target_link_libraries(hrsa_study fracas_hrsa)
 deal_ii_setup_target(hrsa_study)
+
+# Cells of the unit-cell size study (run by scripts/hrsa_cell_size.py, not a test).
+add_executable(hrsa_cell_size ${CMAKE_SOURCE_DIR}/benchmarks/hrsa_cell_size.cc)
+target_link_libraries(hrsa_cell_size fracas_hrsa)
+deal_ii_setup_target(hrsa_cell_size)
