@@ -5,7 +5,7 @@
 # collected into results/dem_throughput_repeat.csv. Run from the repository root after building.
 set -euo pipefail
 B=${BUILD:-build}
-EXE=${EXE:-$B/source/dem/dem_throughput}
+EXE=$(realpath ${EXE:-$B/source/dem/dem_throughput})
 export OMP_WAIT_POLICY=passive
 mkdir -p out-dem/throughput_repeat
 csv=results/dem_throughput_repeat.csv

@@ -90,8 +90,9 @@ BOOST_AUTO_TEST_CASE(triaxial_holds_the_confinement)
       // both lateral stresses servo-held at -100 kPa (Stress tolerance 2 %)
       BOOST_TEST(t.at("sigma_xx")[k] == -100e3, boost::test_tools::tolerance(0.02));
       BOOST_TEST(t.at("sigma_zz")[k] == -100e3, boost::test_tools::tolerance(0.02));
-      // axial strain as prescribed: ln F_yy = -k * 2e-3 (true strain increments)
-      BOOST_TEST(std::log(1 + t.at("F_yy")[k]) == -2e-3 * k, boost::test_tools::tolerance(1e-6));
+      // axial strain as prescribed, 2e-3 per increment (applied as a velocity gradient over the
+      // apply steps, so the product of the step increments differs from 2e-3 by O(1e-4) relative)
+      BOOST_TEST(std::log(1 + t.at("F_yy")[k]) == -2e-3 * k, boost::test_tools::tolerance(1e-3));
       // the lateral strains are free: the cell bulges in x and z alike (no plane strain)
       BOOST_TEST(t.at("F_xx")[k] > 0.0);
       BOOST_TEST(t.at("F_zz")[k] > 0.0);
