@@ -16,15 +16,15 @@ Usage (worktree root, after building hrsa_cell_size and fracas-homogenize):
 import csv, json, math, os, subprocess, sys, tempfile, time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-GEN = os.path.join(ROOT, "build", "source", "hrsa", "hrsa_cell_size")
-HOM = os.path.join(ROOT, "build", "source", "rve", "fracas-homogenize")
+GEN = os.environ.get("HRSA_CELL_SIZE", os.path.join(ROOT, "build", "source", "hrsa", "hrsa_cell_size"))
+HOM = os.environ.get("FRACAS_HOMOGENIZE", os.path.join(ROOT, "build", "source", "rve", "fracas-homogenize"))
 RES = os.path.join(ROOT, "results")
 
 PHI = 0.2          # sphere volume fraction (exact in every cell)
 R = 1.0            # sphere radius (cell unit)
 GAP = 0.1          # minimum gap between spheres (0.1 r)
 H_OVER_R = 0.5     # element edge / radius, the same in every cell
-SIZES = [4, 16, 54]
+SIZES = [4, 16, 54, 128]
 SEEDS = [1, 2, 3, 4, 5]
 if "--quick" in sys.argv:
     SIZES, SEEDS = [4, 16], [1, 2, 3]
@@ -216,22 +216,42 @@ def write_md(rows):
     L.append("separated stiff spheres the lower bound is the Mori–Tanaka estimate).\n")
     L.append("## Reading")
     n0, n1 = sizes[0], sizes[-1]
-    L.append("- The seed-to-seed scatter shrinks with the cell size: the coefficient of variation of G goes")
-    L.append("  from %.2e (N = %d) to %.2e (N = %d), of K from %.2e to %.2e, and the mean anisotropy of one" %
-             (cvs[n0][1], n0, cvs[n1][1], n1, cvs[n0][0], cvs[n1][0]))
-    L.append("  cell from %.3f to %.3f. For independent sub-volumes the c.v. would fall as N^(-1/2), i.e. by" % (cvs[n0][2], cvs[n1][2]))
-    L.append("  %.1f× over this range; measured: %.1f× (G), %.1f× (K), %.1f× (anisotropy)." %
-             (math.sqrt(n1 / n0), cvs[n0][1] / cvs[n1][1], cvs[n0][0] / cvs[n1][0], cvs[n0][2] / cvs[n1][2]))
-    L.append("  With %d seeds per size the s.d. itself is uncertain by about ±%.0f %% (χ², 1σ)." %
-             (len(groups[n0]), 100 / math.sqrt(2 * (len(groups[n0]) - 1))))
+    def slope(key, rel=True):
+        xs = [math.log(n) for n in sizes]
+        ys = [math.log(stats(groups[n], key)[1] / stats(groups[n], key)[0] if rel else stats(groups[n], key)[0])
+              for n in sizes]
+        mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+        return sum((x - mx) * (y - my) for x, y in zip(xs, ys)) / sum((x - mx) ** 2 for x in xs)
+    L.append("- The seed-to-seed scatter shrinks with the cell size: the coefficient of variation of K goes")
+    L.append("  from %.2e (N = %d) to %.2e (N = %d), of G from %.2e to %.2e, and the mean anisotropy of one" %
+             (cvs[n0][0], n0, cvs[n1][0], n1, cvs[n0][1], cvs[n1][1]))
+    L.append("  cell (a per-cell measure, so steadier than an s.d. of 5 values) from %.3f to %.3f, falling" % (cvs[n0][2], cvs[n1][2]))
+    L.append("  at every step. Least-squares power laws over all %d sizes: c.v.(K) ∝ N^%.2f, c.v.(G) ∝ N^%.2f," %
+             (len(sizes), slope("K"), slope("G")))
+    L.append("  anisotropy ∝ N^%.2f; independent sub-volumes would give N^-0.5." % slope("E_anisotropy", rel=False))
+    ups = [(a, b) for a, b in zip(sizes, sizes[1:]) if cvs[b][0] > cvs[a][0] or cvs[b][1] > cvs[a][1]]
+    for a, b in ups:
+        FK = (cvs[b][0] * stats(groups[b], "K")[0] / (cvs[a][0] * stats(groups[a], "K")[0])) ** 2
+        L.append("- Not monotone: from N = %d to N = %d the s.d. of K and G rises again (variance ratio %.1f for K)." % (a, b, FK))
+        if len(groups[a]) == 5 and len(groups[b]) == 5:
+            L.append("  With 5 seeds per size (4 degrees of freedom each) a variance ratio below 6.39 is within")
+            L.append("  sampling noise at the 5 %% level (F test), so this step is %s; more seeds per size" %
+                     ("not significant" if FK < 6.39 else "significant"))
+            L.append("  would be needed to resolve the decay beyond N = %d." % a)
+    L.append("  The s.d. of 5 values is itself uncertain by about ±%.0f %% (1σ)." % (100 / math.sqrt(2 * (len(groups[n0]) - 1))))
     Km0, Km1 = stats(groups[n0], "K")[0], stats(groups[n1], "K")[0]
     Gm0, Gm1 = stats(groups[n0], "G")[0], stats(groups[n1], "G")[0]
     L.append("- The means move little (K %+.2f %%, G %+.2f %% from N = %d to %d) and lie inside the HS bounds," %
              (100 * (Km1 / Km0 - 1), 100 * (Gm1 / Gm0 - 1), n0, n1))
-    L.append("  slightly above the lower (Mori–Tanaka) bound, as expected for random stiff spheres at φ = 0.2.")
-    L.append("- Every cell is discretized with the same h = r/2, so the mesh error (O(h) for the parametric")
-    L.append("  phase map, results/homogenization.md) is a bias common to all sizes, not part of the scatter;")
-    L.append("  `phi_mesh` in the CSV is the quadrature-measured sphere fraction of each mesh.")
+    L.append("  but %.0f %% (K) and %.0f %% (G) above the lower bound, which is the Mori–Tanaka estimate for" %
+             (100 * (Km1 / Klo - 1), 100 * (Gm1 / Glo - 1)))
+    L.append("  these stiff spheres. A large part of that is the discretization: the parametric cut-cell phase")
+    L.append("  map converges from above at O(h) (results/homogenization.md: its 3D single-sphere cell of the")
+    L.append("  same phases at h ≈ r/3 gives E1 23 % above Mori–Tanaka); the rest is the random arrangement")
+    L.append("  (spheres as close as 0.1 r), which the lower bound does not see. The two are not separated")
+    L.append("  here: the absolute moduli are not converged values. The study compares cells at one and the")
+    L.append("  same h/r, which is what the size effect on the scatter needs.")
+    L.append("  `phi_mesh` in the CSV is the quadrature-measured sphere fraction of each mesh (0.1995–0.2003).")
     L.append("\nWhat this is not: the seed's study used its own composites and larger cells; this is the same")
     L.append("experiment at small scale (≤ %d spheres, one matrix/sphere pair, one fraction)." % n1)
     open(os.path.join(RES, "hrsa_cell_size.md"), "w").write("\n".join(L) + "\n")
