@@ -3,6 +3,8 @@
 #include <fracas/material/effective_softening_strain.h>
 #include <fracas/material/orthotropic_damage_model.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -31,6 +33,8 @@ namespace fracas
         n.push_back("strain mandel " + std::to_string(k));
       n.emplace_back("work density");
       n.emplace_back("failure fraction");
+      for (unsigned int k = 0; k < 3; ++k)
+        n.push_back("dcs rotation " + std::to_string(k));
       return n;
     }
 
@@ -223,11 +227,44 @@ namespace fracas
 
       // Steps 4-6: damage surface (eqs. 4.27-4.31), or the sphere of Remark 2.
       Eigen::Vector3d rho(committed[radius], committed[radius + 1], committed[radius + 2]);
+      bool            expanded = false;
       if (prm.isotropic)
         rho.setConstant(std::max(rho[0], k_tr.cwiseAbs().maxCoeff()));
       else
         for (int s = 0; s < 3; ++s)
-          expand_surface(rho, k_tr[s], Qt.col(s));
+          expanded = (expand_surface(rho, k_tr[s], Qt.col(s)) > 0.) || expanded;
+
+      // The damage coordinate system (DCS) in which W acts: the principal directions of the trial
+      // effective strain while the surface expands (Box 4.1); on elastic steps (unloading,
+      // reloading inside the surface, compression with zero weights) the DCS of the last
+      // expansion. Following the trial directions on elastic steps would rotate the damage
+      // tensor without dissipation: when the normal components of a cracked point go into
+      // compression (weight 0), the principal directions of k' are set by the shear term alone
+      // (45 deg) or are undefined (k' = 0), the crack "heals" along its normal and the cyclic
+      // closing/opening creates energy (the negative dissipation of the crack-band bar with
+      // 'none' on 80 and 160 elements, results/crack_band.md).
+      Eigen::Matrix3d Qd = Qt;
+      if (!prm.isotropic)
+        {
+          if (expanded)
+            {
+              Eigen::Matrix3d R = Qt;
+              if (R.determinant() < 0.)
+                R.col(2) = -R.col(2); // an eigenvector's sign is free: make it a rotation
+              const Eigen::AngleAxisd aa(R);
+              const Eigen::Vector3d   v = aa.angle() * aa.axis();
+              for (int k = 0; k < 3; ++k)
+                state[dcs_rotation + k] = v[k];
+            }
+          else
+            {
+              const Eigen::Vector3d v(committed[dcs_rotation], committed[dcs_rotation + 1],
+                                      committed[dcs_rotation + 2]);
+              const double angle = v.norm();
+              Qd = angle > 0. ? Eigen::AngleAxisd(angle, v / angle).toRotationMatrix() :
+                                Eigen::Matrix3d::Identity();
+            }
+        }
 
       // The regularization operator ]k_s[ = a k_s + c (eqs. 4.38, 4.45, 4.53).
       double          a = 1.;
@@ -299,7 +336,7 @@ namespace fracas
       else
         for (int d = 0; d < 3; ++d)
           {
-            const Eigen::Vector3d q   = Qt.col(d);
+            const Eigen::Vector3d q   = Qd.col(d);
             const double          own = surface_radius(rho, q);         // eq. 4.32
             const double          k0  = surface_radius(prm.onset, q);   // eq. 4.26, m = 0
             const double          k1  = surface_radius(prm.failure, q); // eq. 4.26, m = 1
@@ -337,7 +374,7 @@ namespace fracas
             std::sqrt(std::sqrt(m[2] * m[0])), std::sqrt(std::sqrt(m[0] * m[1]));
           // eq. 4.16 in the DCS, rotated back to the GCS (eq. 4.11): P maps GCS components to
           // DCS components, the DCS axes being Q' Q~ in the GCS.
-          const Matrix6 P  = mandel_change_of_basis(prm.axes * Qt);
+          const Matrix6 P  = mandel_change_of_basis(prm.axes * Qd);
           const Matrix6 Ld = P * L_gcs * P.transpose();
           r.stiffness      = reduce(P.transpose() * (Wd.asDiagonal() * Ld * Wd.asDiagonal()) * P);
         }

@@ -843,3 +843,38 @@ BOOST_AUTO_TEST_CASE(rescaling_off_axis_energy)
       }
   BOOST_TEST(worst <= 1e-6);
 }
+
+// Regression (crack-band bar, 'none' on 80 elements): a point cracked along x that is closed in
+// compression, with a little shear, keeps its crack. With compression weight 0 the effective
+// strain is then the shear term alone, whose principal directions are at 45 deg; before the
+// damage coordinate system was frozen on elastic steps the damage tensor rotated with them, the
+// point regained stiffness along x and a closing/opening cycle returned more work than it took.
+BOOST_AUTO_TEST_CASE(cracked_point_keeps_its_crack_in_compression)
+{
+  auto m = make<2>("set Young's moduli = 30e9, 30e9, 30e9\nset Poisson's ratios = 0, 0, 0\n"
+                   "set Shear moduli = 15e9, 15e9, 15e9\nset Compression weights = 0, 0, 0\n"
+                   "set Onset effective strains = 1e-4, 1e-4, 1e-4\n"
+                   "set Failure effective strains = 1e-3, 1e-3, 1e-3\n",
+                   PlaneCondition::plane_stress);
+  Point<2> p(*m);
+  SymmetricTensor<2, 2> e;
+  for (int i = 1; i <= 40; ++i) // open the crack along x to 1.5 x the failure strain
+    {
+      e[0][0] = 1.5e-3 * i / 40;
+      p.step(e);
+    }
+  BOOST_TEST(std::abs(p.out.stress[0][0][0]) < 1e-6 * 30e9 * 1e-4);
+  double work = 0., s_old = p.out.stress[0][0][0], e_old = e[0][0];
+  for (int i = 1; i <= 40; ++i) // close it into compression with a small shear
+    {
+      e[0][0] = 1.5e-3 - 2.5e-3 * i / 40;
+      e[0][1] = 1e-6 * i / 40;
+      p.step(e);
+      work += 0.5 * (s_old + p.out.stress[0][0][0]) * (e[0][0] - e_old);
+      s_old = p.out.stress[0][0][0];
+      e_old = e[0][0];
+      // the crack (w = 1 along x) carries no normal stress along x, in compression as well
+      BOOST_TEST(std::abs(p.out.stress[0][0][0]) < 1e-6 * 30e9 * 1e-4);
+    }
+  BOOST_TEST(std::abs(work) < 1e-9 * 30e9 * 1e-8);
+}

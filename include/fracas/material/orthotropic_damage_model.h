@@ -104,7 +104,8 @@ namespace fracas
         strain                 = 22, // 6 (Mandel, GCS)
         work                   = 28, // 1: int sigma : d eps (trapezoidal)
         failed_fraction        = 29, // 1: max over history and directions of x_q / k1_q
-        n_state                = 30
+        dcs_rotation           = 30, // 3: DCS of the last surface expansion (rotation vector, MCS)
+        n_state                = 33
       };
       static std::vector<std::string> state_names();
 
