@@ -4,7 +4,10 @@ elements and Regularization = none / rescaling / staggered nonlocal. Writes
 results/crack_band.csv (elements,method,dissipated_per_area_over_Gf), results/crack_band.md
 and results/crack_band.png.
 
-    /usr/bin/python3 scripts/crack_band.py [--fracas build/fracas] [--elements 10,20,40,80,160]
+    /usr/bin/python3 scripts/crack_band.py [--fracas build/fracas] [--elements 10,20,40,80,160,320]
+
+The nonlocal spread is reported over all meshes and over the meshes with R/h >= 4 (the bell
+kernel of radius R needs a few elements per radius; N = 10 has R/h = 2.3).
 """
 import argparse
 import csv
@@ -15,6 +18,8 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 GF = 100.0  # J/m^2, prm/crack_band.prm
+L, R = 0.1, 0.0234375  # bar length and nonlocal radius of prm/crack_band.prm (m)
+MIN_R_OVER_H = 4.0
 METHODS = ["none", "rescaling", "staggered nonlocal"]
 
 
@@ -39,7 +44,7 @@ def run_case(fracas, n, method, out):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--fracas", default=os.path.join(ROOT, "build", "fracas"))
-    ap.add_argument("--elements", default="10,20,40,80,160")
+    ap.add_argument("--elements", default="10,20,40,80,160,320")
     ap.add_argument("--scratch", default="/tmp/fracas-crack-band")
     ap.add_argument("--results", default=os.path.join(ROOT, "results"))
     a = ap.parse_args()
@@ -105,8 +110,14 @@ def main():
         f.write("\nChecks:\n\n")
         f.write("- rescaling: largest |D/(A G_f) - 1| = %.2f %% (target 2 %%)\n" %
                 (100 * max(abs(r - 1) for r in res)))
-        f.write("- staggered nonlocal: spread across meshes (max - min) / mean = %.2f %% (target 5 %%)\n" %
+        f.write("- staggered nonlocal: spread across all meshes (max - min) / mean = %.2f %% (target 5 %%)\n" %
                 (100 * (max(nl) - min(nl)) / (sum(nl) / len(nl))))
+        ok = [by[("staggered nonlocal", n)]["ratio"] for n in elements if R * n / L >= MIN_R_OVER_H]
+        used = [n for n in elements if R * n / L >= MIN_R_OVER_H]
+        if ok:
+            f.write("- staggered nonlocal, meshes with R/h >= %g (N = %s): spread %.2f %% (target 5 %%)\n" %
+                    (MIN_R_OVER_H, ", ".join(map(str, used)), 100 * (max(ok) - min(ok)) / (sum(ok) / len(ok))))
+        f.write("- R/h per mesh: " + ", ".join("N = %d: %.1f" % (n, R * n / L) for n in elements) + "\n")
         f.write("- none: from %.4f (N = %d) to %.4f (N = %d); the local law gives D/A = h_e G_f / h_ref "
                 "while the run stays quasi-static (see the energy-balance errors below)\n" % (no[0], elements[0], no[-1], elements[-1]))
         f.write("\nLargest energy-balance error of each run:\n\n| N | " + " | ".join(METHODS) +

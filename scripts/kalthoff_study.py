@@ -1,19 +1,26 @@
 #!/usr/bin/python3
-"""Kalthoff-Winkler study: structured meshes x regularizations with prm/kalthoff.prm.
+"""Kalthoff-Winkler study with prm/kalthoff.prm: structured and unstructured meshes x
+regularizations, tables, crack paths and the speed-accuracy plot.
 
     /usr/bin/python3 scripts/kalthoff_study.py [--fracas build/fracas] [--meshes 25,50,100,200]
-                                              [--methods rescaling,none] [--ranks 1]
+        [--methods rescaling,staggered nonlocal] [--none-meshes 100,200] [--unstructured 1.0,2.0]
+        [--ranks 1] [--reuse] [--set "Material model/Orthotropic damage/X=Y" ...]
 
-Writes results/kalthoff.csv (mesh,method,crack_angle_initial_deg,crack_angle_chord_deg,
-initiation_time_us,peak_speed_over_cR,cells,steps,wall_s plus extra columns), results/kalthoff.md
-and results/kalthoff_paths_<method>.png. Every number comes from the runs' summary.json and
-crack_path.csv; the runs are kept under output/kalthoff_study/."""
+Unstructured quad meshes are made at run time with gmsh from examples/kalthoff/
+kalthoff_unstructured.geo (average size in mm). --reuse keeps a run whose output directory
+already holds a summary.json written by the same command (runs are kept under
+output/kalthoff_study/). Writes results/kalthoff.csv (mesh,method,crack_angle_initial_deg,
+crack_angle_chord_deg,initiation_time_us,peak_speed_over_cR,cells,steps,wall_s plus extra
+columns), results/kalthoff.md (table; the hand-written findings are kept from the existing file
+below the marker line), results/kalthoff_paths_<method>.png and
+results/kalthoff_speed_accuracy.png. Every number comes from the runs' summary.json and
+crack_path.csv."""
 import argparse
 import csv
 import json
+import math
 import os
 import subprocess
-import sys
 
 import matplotlib
 
@@ -24,52 +31,98 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 ap = argparse.ArgumentParser()
 ap.add_argument("--fracas", default=os.path.join(ROOT, "build", "fracas"))
 ap.add_argument("--meshes", default="25,50,100,200")
-ap.add_argument("--methods", default="rescaling,none")
+ap.add_argument("--methods", default="rescaling,staggered nonlocal")
+ap.add_argument("--none-meshes", default="100,200")
+ap.add_argument("--unstructured", default="1.0,2.0")
 ap.add_argument("--ranks", type=int, default=1)
+ap.add_argument("--reuse", action="store_true")
+ap.add_argument("--only-run", action="store_true", help="run, do not write results/")
+ap.add_argument("--set", action="append", default=[], dest="sets")
 ap.add_argument("--out", default=os.path.join(ROOT, "output", "kalthoff_study"))
 args = ap.parse_args()
+MARKER = "## Findings"
+TARGET = 70.0
+
+
+def split(s):
+    return [x for x in s.split(",") if x.strip()]
+
+
+def make_mesh(h_mm):
+    d = os.path.join(args.out, "meshes")
+    os.makedirs(d, exist_ok=True)
+    msh = os.path.join(d, "kalthoff_h%s.msh" % h_mm)
+    if not os.path.exists(msh):
+        geo = os.path.join(ROOT, "examples", "kalthoff", "kalthoff_unstructured.geo")
+        subprocess.run(["gmsh", "-2", "-format", "msh22", "-setnumber", "h", str(float(h_mm) * 1e-3),
+                        geo, "-o", msh], check=True, capture_output=True)
+    return msh
+
+
+runs = []  # (mesh label, method, extra --set list)
+for method in split(args.methods):
+    for n in split(args.meshes):
+        runs.append(("%sx%s" % (n, n), method, ["Scene/Kalthoff/Cells=%s" % n]))
+    for h in split(args.unstructured):
+        runs.append(("unstr %smm" % h, method, ["Scene/Kalthoff/Mesh file=%s" % make_mesh(h)]))
+for n in split(args.none_meshes):
+    runs.append(("%sx%s" % (n, n), "none", ["Scene/Kalthoff/Cells=%s" % n]))
 
 rows = []
-for method in args.methods.split(","):
-    for n in [int(x) for x in args.meshes.split(",")]:
-        out = os.path.join(args.out, "%s_%d" % (method.replace(" ", "_"), n))
-        cmd = [args.fracas, os.path.join(ROOT, "prm", "kalthoff.prm"), "--output-dir", out,
-               "--set", "Scene/Kalthoff/Cells=%d" % n, "--set", "Output/VTU frames=0",
-               "--set", "Material model/Orthotropic damage/Regularization=%s" % method]
-        if args.ranks > 1:
-            cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(args.ranks)] + cmd
+for mesh, method, sets in runs:
+    out = os.path.join(args.out, "%s_%s" % (method.replace(" ", "_"), mesh.replace(" ", "_")))
+    cmd = [args.fracas, os.path.join(ROOT, "prm", "kalthoff.prm"), "--output-dir", out,
+           "--set", "Output/VTU frames=0",
+           "--set", "Material model/Orthotropic damage/Regularization=%s" % method]
+    for s in sets + args.sets:
+        cmd += ["--set", s]
+    if args.ranks > 1:
+        cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(args.ranks)] + cmd
+    stamp = os.path.join(out, "command.txt")
+    have = (args.reuse and os.path.exists(os.path.join(out, "summary.json")) and
+            os.path.exists(stamp) and open(stamp).read() == " ".join(cmd))
+    if not have:
         print(" ".join(cmd), flush=True)
         p = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
         if p.returncode != 0:
             print(p.stdout[-2000:], p.stderr[-2000:])
-            rows.append(dict(mesh="%dx%d" % (n, n), method=method, status="failed rc=%d" % p.returncode))
+            rows.append(dict(mesh=mesh, method=method, status="failed rc=%d" % p.returncode))
             continue
-        with open(os.path.join(out, "summary.json")) as f:
-            s = json.load(f)
-        m = s["metrics"]
-        path = []
-        with open(os.path.join(out, "crack_path.csv")) as f:
-            for r in list(csv.reader(f))[1:]:
-                path.append((float(r[0]), float(r[1])))
-        rows.append(dict(
-            mesh="%dx%d" % (n, n), method=method,
-            crack_angle_initial_deg=m["crack_angle_initial_deg"],
-            crack_angle_chord_deg=m["crack_angle_chord_deg"],
-            initiation_time_us=m["crack_initiation_time"] * 1e6,
-            peak_speed_over_cR=m["peak_crack_speed_over_cR"],
-            cells=s["cells"], steps=s["steps"], wall_s=m["wall_time"],
-            dissipated_J_per_m=m["dissipated_energy"], eroded_cells=m["eroded_cells"],
-            crack_cells=m["crack_cells"], crack_exited=m["crack_exited"],
-            notch_y_mm=m["notch_y"] * 1e3, notch_tip_x_mm=m["notch_tip_x"] * 1e3,
-            energy_error_max=s["energy_balance_error_max"], status="ok", path=path))
-        print("  -> initial %.1f deg, chord %.1f deg, t_i %.2f us, v/cR %.3f, wall %.1f s"
-              % (m["crack_angle_initial_deg"], m["crack_angle_chord_deg"],
-                 m["crack_initiation_time"] * 1e6, m["peak_crack_speed_over_cR"], m["wall_time"]),
-              flush=True)
+        with open(stamp, "w") as f:
+            f.write(" ".join(cmd))
+    with open(os.path.join(out, "summary.json")) as f:
+        s = json.load(f)
+    m = s["metrics"]
+    path = []
+    with open(os.path.join(out, "crack_path.csv")) as f:
+        for r in list(csv.reader(f))[1:]:
+            path.append((float(r[0]), float(r[1])))
+    rows.append(dict(
+        mesh=mesh, method=method,
+        crack_angle_initial_deg=m["crack_angle_initial_deg"],
+        crack_angle_chord_deg=m["crack_angle_chord_deg"],
+        initiation_time_us=m["crack_initiation_time"] * 1e6,
+        peak_speed_over_cR=m["peak_crack_speed_over_cR"],
+        cells=s["cells"], steps=s["steps"], wall_s=m["wall_time"],
+        crack_angle_near_deg=m.get("crack_angle_near_deg", float("nan")),
+        peak_speed_smoothed_over_cR=m.get("peak_crack_speed_smoothed_over_cR", float("nan")),
+        dissipated_J_per_m=m["dissipated_energy"], eroded_cells=m["eroded_cells"],
+        crack_cells=m["crack_cells"], crack_exited=m["crack_exited"],
+        notch_y_mm=m["notch_y"] * 1e3, notch_tip_x_mm=m["notch_tip_x"] * 1e3,
+        energy_error_max=s["energy_balance_error_max"], status="ok", path=path))
+    r = rows[-1]
+    print("  %s %s -> near %.1f, initial %.1f, chord %.1f deg, t_i %.2f us, v/cR %.2f (smoothed %.2f), "
+          "wall %.0f s" % (mesh, method, r["crack_angle_near_deg"], r["crack_angle_initial_deg"],
+                            r["crack_angle_chord_deg"], r["initiation_time_us"], r["peak_speed_over_cR"],
+                            r["peak_speed_smoothed_over_cR"], r["wall_s"]), flush=True)
+
+if args.only_run:
+    raise SystemExit(0)
 
 cols = ["mesh", "method", "crack_angle_initial_deg", "crack_angle_chord_deg", "initiation_time_us",
-        "peak_speed_over_cR", "cells", "steps", "wall_s", "dissipated_J_per_m", "eroded_cells",
-        "crack_cells", "crack_exited", "notch_y_mm", "notch_tip_x_mm", "energy_error_max", "status"]
+        "peak_speed_over_cR", "cells", "steps", "wall_s", "crack_angle_near_deg",
+        "peak_speed_smoothed_over_cR", "dissipated_J_per_m", "eroded_cells", "crack_cells",
+        "crack_exited", "notch_y_mm", "notch_tip_x_mm", "energy_error_max", "status"]
 os.makedirs(os.path.join(ROOT, "results"), exist_ok=True)
 with open(os.path.join(ROOT, "results", "kalthoff.csv"), "w", newline="") as f:
     w = csv.writer(f)
@@ -77,9 +130,15 @@ with open(os.path.join(ROOT, "results", "kalthoff.csv"), "w", newline="") as f:
     for r in rows:
         w.writerow([("%.4g" % r[c]) if isinstance(r.get(c), float) else r.get(c, "") for c in cols])
 
-for method in args.methods.split(","):
+methods = []
+for r in rows:
+    if r["method"] not in methods:
+        methods.append(r["method"])
+for method in methods:
     fig, ax = plt.subplots(figsize=(5, 5))
     ax.plot([0, 0.05], [0.025, 0.025], "k-", lw=2, label="notch")
+    ax.plot([0.05, 0.05 + 0.075 / math.tan(math.radians(TARGET))], [0.025, 0.1], "k:", lw=1,
+            label="70 deg from the tip")
     for r in rows:
         if r["method"] == method and r["status"] == "ok" and r["path"]:
             xs, ys = zip(*r["path"])
@@ -94,28 +153,76 @@ for method in args.methods.split(","):
     fig.savefig(os.path.join(ROOT, "results", "kalthoff_paths_%s.png" % method.replace(" ", "_")), dpi=120)
     plt.close(fig)
 
+# Speed-accuracy: angle error and crack speed against wall time.
+fig, axs = plt.subplots(1, 2, figsize=(10, 4.2))
+marks = {"rescaling": "o", "staggered nonlocal": "s", "none": "^"}
+for method in methods:
+    ok = [r for r in rows if r["method"] == method and r["status"] == "ok"]
+    if not ok:
+        continue
+    t = [r["wall_s"] for r in ok]
+    axs[0].plot(t, [abs(r["crack_angle_near_deg"] - TARGET) for r in ok], marks.get(method, "x"),
+                label=method + " (near, 10 mm)")
+    axs[0].plot(t, [abs(r["crack_angle_initial_deg"] - TARGET) for r in ok], marks.get(method, "x"),
+                mfc="none", label=method + " (initial, 20 mm)")
+    axs[1].plot(t, [r["peak_speed_over_cR"] for r in ok], marks.get(method, "x"), mfc="none",
+                label=method + " (3 us window)")
+    axs[1].plot(t, [r["peak_speed_smoothed_over_cR"] for r in ok], marks.get(method, "x"),
+                label=method + " (10 us window)")
+    for r in ok:
+        axs[0].annotate(r["mesh"], (r["wall_s"], abs(r["crack_angle_near_deg"] - TARGET)), fontsize=6)
+        axs[1].annotate(r["mesh"], (r["wall_s"], r["peak_speed_smoothed_over_cR"]), fontsize=6)
+for ax in axs:
+    ax.set_xscale("log")
+    ax.set_xlabel("wall time (s, 1 rank, shared machine)")
+    ax.legend(fontsize=6)
+axs[0].set_yscale("symlog", linthresh=1)
+axs[0].axhline(5, color="k", ls=":", lw=1)
+axs[0].set_ylabel("|crack angle - 70 deg| (deg)")
+axs[1].set_yscale("log")
+axs[1].axhline(1, color="k", ls=":", lw=1)
+axs[1].set_ylabel("peak crack speed / c_R")
+fig.suptitle("Kalthoff: accuracy and crack speed against cost")
+fig.tight_layout()
+fig.savefig(os.path.join(ROOT, "results", "kalthoff_speed_accuracy.png"), dpi=120)
+plt.close(fig)
+
 commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
                         cwd=ROOT).stdout.strip()
 dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], capture_output=True,
                        text=True, cwd=ROOT).stdout.strip()
-with open(os.path.join(ROOT, "results", "kalthoff.md"), "w") as f:
+md = os.path.join(ROOT, "results", "kalthoff.md")
+findings = ""
+if os.path.exists(md):
+    old = open(md).read()
+    if MARKER in old:
+        findings = old[old.index(MARKER):]
+with open(md, "w") as f:
     f.write("# Kalthoff-Winkler replay (prm/kalthoff.prm)\n\n")
-    f.write("Produced by `/usr/bin/python3 scripts/kalthoff_study.py --meshes %s --methods %s --ranks %d` "
-            "at commit `%s`%s, on the shared 2-core development machine (wall times are "
-            "indicative only: other jobs were running).\n\n"
-            % (args.meshes, args.methods, args.ranks, commit, " (with uncommitted changes)" if dirty else ""))
-    f.write("Half model, plane strain, v0 = 16.5 m/s, ramp 0.1 us, 90 us; isotropic damage from "
-            "the in-plane principal strains, bilinear law, h_ref = 3 mm for rescaling, erosion at "
-            "95 % of the failure strain. Angles from the notch axis (+x): *initial* = line fit of "
-            "the crack cells within 20 mm of the tip, *chord* = tip to the end of the path. The "
-            "crack is the set of eroded cells connected to the notch tip. Initiation time = first "
-            "crack-tip sample (every 0.25 us) with an eroded cell at the tip. Structured meshes "
-            "snap the notch to grid lines (notch_y_mm, notch_tip_x_mm columns).\n\n")
+    extra = "".join(' --set "%s"' % s for s in args.sets)
+    f.write("Produced by `/usr/bin/python3 scripts/kalthoff_study.py --meshes %s --methods \"%s\" "
+            "--none-meshes %s --unstructured %s --ranks %d%s` at commit `%s`%s, on the shared 2-core "
+            "development machine (wall times are indicative only: other jobs were running).\n\n"
+            % (args.meshes, args.methods, args.none_meshes, args.unstructured, args.ranks, extra,
+               commit, " (with uncommitted changes)" if dirty else ""))
+    f.write("Half model, plane strain, v0 = 16.5 m/s, ramp 0.1 us, 90 us; damage from the in-plane "
+            "principal strains (tension only), bilinear law, erosion at 95 % of the failure strain; "
+            "the material data of prm/kalthoff.prm. Angles from the notch axis (+x): *near* = "
+            "total-least-squares line through the crack cells within 10 mm of the tip, *initial* = "
+            "the same within 20 mm, *chord* = tip to the end of the path. The crack is the set of "
+            "eroded cells connected to the notch tip. Initiation time = first crack-tip sample "
+            "(every 0.25 us) with an eroded cell at the tip. Peak speed = largest growth of the "
+            "crack-path length over at least 3 us (peak_speed_over_cR) and over at least 10 us "
+            "(peak_speed_smoothed_over_cR). Structured meshes snap the notch to grid lines "
+            "(notch_y_mm, notch_tip_x_mm); unstructured meshes come from "
+            "examples/kalthoff/kalthoff_unstructured.geo.\n\n")
     f.write("| " + " | ".join(cols) + " |\n|" + "---|" * len(cols) + "\n")
     for r in rows:
         f.write("| " + " | ".join(("%.4g" % r[c]) if isinstance(r.get(c), float) else str(r.get(c, ""))
                                   for c in cols) + " |\n")
     f.write("\nReference: experiment about 70 deg; seed 69.8 deg (rescaling), 65.2 deg (nonlocal); "
             "c_R = 2803 m/s.\n\nFigures: " + ", ".join(
-                "`kalthoff_paths_%s.png`" % m.replace(" ", "_") for m in args.methods.split(",")) + "\n")
+                "`kalthoff_paths_%s.png`" % m.replace(" ", "_") for m in methods) +
+            ", `kalthoff_speed_accuracy.png`\n\n")
+    f.write(findings if findings else MARKER + " (hand-written)\n\n(to be written)\n")
 print("wrote results/kalthoff.csv, results/kalthoff.md")

@@ -182,8 +182,15 @@ namespace fracas
       prm.declare_entry("Fit radius", "0.02", Patterns::Double(0.),
                         "Initial crack angle: line fit of the crack cells within this distance of "
                         "the notch tip (m).");
+      prm.declare_entry("Near fit radius", "0.01", Patterns::Double(0.),
+                        "Near-tip crack angle (crack_angle_near_deg): the same line fit within "
+                        "this smaller distance of the notch tip (m), the kink angle proper.");
       prm.declare_entry("Speed window", "3e-6", Patterns::Double(0.),
                         "Crack speed: growth of the path length over at least this time (s).");
+      prm.declare_entry("Smoothing window", "1e-5", Patterns::Double(0.),
+                        "Smoothed crack speed (peak_crack_speed_smoothed): the same growth "
+                        "measure over at least this longer time (s); it averages out the jumps "
+                        "of rows of cells that erode within one sample.");
       prm.declare_entry("Rayleigh speed", "2803", Patterns::Double(0.),
                         "c_R (m/s) for the crack-speed ratio (reference: 2803 m/s).");
     }
@@ -200,6 +207,8 @@ namespace fracas
       connection   = prm.get_double("Connection distance");
       fit_radius   = prm.get_double("Fit radius");
       speed_window = prm.get_double("Speed window");
+      near_radius  = prm.get_double("Near fit radius");
+      smooth_window = prm.get_double("Smoothing window");
       c_R          = prm.get_double("Rayleigh speed");
       require(c_R > 0, "Scene/Kalthoff/Rayleigh speed", "must be positive");
     }
@@ -331,7 +340,9 @@ namespace fracas
             initiation = s.t;
             break;
           }
-      const double v_peak = kalthoff::peak_speed(track, speed_window);
+      const double v_peak   = kalthoff::peak_speed(track, speed_window);
+      const double v_smooth = kalthoff::peak_speed(track, smooth_window);
+      const auto   near     = kalthoff::measure_crack(failed, tip, connection, near_radius);
       // Where the crack ends: on the boundary if its last bin lies within two cell sizes of it.
       double hmax = 0;
       for (const auto &c : failed)
@@ -360,6 +371,9 @@ namespace fracas
       metrics.set("eroded_cells", static_cast<unsigned long>(failed.size()));
       metrics.set("crack_angle_initial_deg", crack.fit_cells >= 2 ? crack.angle_initial_deg : -1.);
       metrics.set("crack_angle_fit_cells", crack.fit_cells);
+      metrics.set("crack_angle_near_deg", near.fit_cells >= 2 ? near.angle_initial_deg : -1.);
+      metrics.set("crack_angle_near_fit_cells", near.fit_cells);
+      metrics.set("crack_angle_near_fit_radius", near_radius);
       metrics.set("crack_angle_chord_deg", crack.cells > 0 ? crack.angle_chord_deg : -1.);
       metrics.set("crack_end_x", crack.end.x);
       metrics.set("crack_end_y", crack.end.y);
@@ -369,6 +383,10 @@ namespace fracas
       metrics.set("crack_sample_interval", sample_dt);
       metrics.set("peak_crack_speed", v_peak);
       metrics.set("peak_crack_speed_over_cR", v_peak / c_R);
+      metrics.set("peak_crack_speed_window", speed_window);
+      metrics.set("peak_crack_speed_smoothed", v_smooth);
+      metrics.set("peak_crack_speed_smoothed_over_cR", v_smooth / c_R);
+      metrics.set("peak_crack_speed_smoothing_window", smooth_window);
       metrics.set("rayleigh_speed", c_R);
       metrics.set("dissipated_energy", dissipated);
       metrics.set("wall_time", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
@@ -380,7 +398,8 @@ namespace fracas
     unsigned int   n = 50;
     std::string    mesh_file;
     double v0 = 16.5, t_ramp = 1e-7, end_time = 9e-5, sample_dt = 2.5e-7, connection = 2.5,
-           fit_radius = 0.02, speed_window = 3e-6, c_R = 2803;
+           fit_radius = 0.02, speed_window = 3e-6, near_radius = 0.01, smooth_window = 1e-5,
+           c_R = 2803;
     std::chrono::steady_clock::time_point wall_start;
     mutable std::vector<kalthoff::TipSample> track;
 

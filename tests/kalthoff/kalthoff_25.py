@@ -33,6 +33,12 @@ check(m["crack_end_y"] > m["notch_y"], "the crack runs upwards (ends at y = %.4f
 # Not asserted below c_R: on 25 x 25 whole columns of 4 mm cells erode at once and the measured
 # peak speed is several c_R (a finding reported in results/kalthoff.md, not a pass condition).
 check(m["peak_crack_speed_over_cR"] > 0, "peak crack speed measured (%.3f c_R)" % m["peak_crack_speed_over_cR"])
+# Near-tip angle and smoothed speed are reported; pairs 10 us apart are a subset of pairs 3 us
+# apart, so the smoothed peak can never exceed the 3 us one.
+check(-1 <= m["crack_angle_near_deg"] <= 180, "near-tip angle reported (%.1f deg)" % m["crack_angle_near_deg"])
+check(0 < m["peak_crack_speed_smoothed_over_cR"] <= m["peak_crack_speed_over_cR"] + 1e-12,
+      "smoothed peak speed %.3f c_R <= 3 us peak %.3f c_R" % (m["peak_crack_speed_smoothed_over_cR"],
+                                                           m["peak_crack_speed_over_cR"]))
 check(s["energy_balance_error_max"] < 0.05, "energy-balance error %.2e < 5 %%" % s["energy_balance_error_max"])
 h, cols = history(out)
 check("eroded_cells" in cols, "history.csv has an eroded_cells column")
