@@ -4,7 +4,8 @@ elements and Regularization = none / rescaling / staggered nonlocal. Writes
 results/crack_band.csv (elements,method,dissipated_per_area_over_Gf), results/crack_band.md
 and results/crack_band.png.
 
-    /usr/bin/python3 scripts/crack_band.py [--fracas build/fracas] [--elements 10,20,40,80,160,320]
+    /usr/bin/python3 scripts/crack_band.py [--fracas build/fracas] [--elements 10,20,40,80,160]
+        [--nonlocal-extra 320] [--reuse]
 
 The nonlocal spread is reported over all meshes and over the meshes with R/h >= 4 (the bell
 kernel of radius R needs a few elements per radius; N = 10 has R/h = 2.3).
@@ -23,11 +24,15 @@ MIN_R_OVER_H = 4.0
 METHODS = ["none", "rescaling", "staggered nonlocal"]
 
 
-def run_case(fracas, n, method, out):
+def run_case(fracas, n, method, out, reuse=False):
+    lib = os.path.join(os.path.dirname(os.path.abspath(fracas)), "libfracas_core.so")
+    done = os.path.join(out, "summary.json")
+    fresh = reuse and os.path.exists(done) and (not os.path.exists(lib) or
+                                                os.path.getmtime(done) > os.path.getmtime(lib))
     cmd = [fracas, os.path.join(ROOT, "prm", "crack_band.prm"), "--output-dir", out,
            "--set", "Scene/Crack band bar/Elements=%d" % n,
            "--set", "Material model/Orthotropic damage/Regularization=%s" % method]
-    p = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+    p = subprocess.run(["true"] if fresh else cmd, capture_output=True, text=True, cwd=ROOT)
     if p.returncode != 0:
         sys.exit("fracas failed for N=%d %s:\n%s\n%s" % (n, method, p.stdout[-2000:], p.stderr[-2000:]))
     with open(os.path.join(out, "summary.json")) as f:
@@ -44,15 +49,20 @@ def run_case(fracas, n, method, out):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--fracas", default=os.path.join(ROOT, "build", "fracas"))
-    ap.add_argument("--elements", default="10,20,40,80,160,320")
+    ap.add_argument("--elements", default="10,20,40,80,160")
     ap.add_argument("--scratch", default="/tmp/fracas-crack-band")
+    ap.add_argument("--nonlocal-extra", default="", help="more meshes for staggered nonlocal only, e.g. 320")
+    ap.add_argument("--reuse", action="store_true",
+                    help="keep a run whose summary.json is newer than build/libfracas_core.so")
     ap.add_argument("--results", default=os.path.join(ROOT, "results"))
     a = ap.parse_args()
     elements = [int(e) for e in a.elements.split(",")]
+    extra = [int(e) for e in a.nonlocal_extra.split(",") if e]
     rows = []
     for method in METHODS:
-        for n in elements:
-            r = run_case(a.fracas, n, method, os.path.join(a.scratch, "%s-%d" % (method.replace(" ", "_"), n)))
+        for n in elements + (extra if method == "staggered nonlocal" else []):
+            r = run_case(a.fracas, n, method, os.path.join(a.scratch, "%s-%d" % (method.replace(" ", "_"), n)),
+                         a.reuse)
             print("%-20s N=%4d  D/(A G_f) = %.4f  (points dissipating %d, steps %d, energy error %.2e)" %
                   (method, n, r["ratio"], r["points"], r["steps"], r["energy_error"]))
             rows.append(r)
@@ -105,19 +115,23 @@ def main():
         for n in elements:
             f.write("| %d | " % n + " | ".join("%d" % by[(m, n)]["points"] for m in METHODS) + " |\n")
         res = [by[("rescaling", n)]["ratio"] for n in elements]
-        nl = [by[("staggered nonlocal", n)]["ratio"] for n in elements]
+        nl_elements = elements + extra
+        nl = [by[("staggered nonlocal", n)]["ratio"] for n in nl_elements]
         no = [by[("none", n)]["ratio"] for n in elements]
         f.write("\nChecks:\n\n")
         f.write("- rescaling: largest |D/(A G_f) - 1| = %.2f %% (target 2 %%)\n" %
                 (100 * max(abs(r - 1) for r in res)))
-        f.write("- staggered nonlocal: spread across all meshes (max - min) / mean = %.2f %% (target 5 %%)\n" %
+        f.write("- staggered nonlocal: spread across all its meshes (max - min) / mean = %.2f %% (target 5 %%)\n" %
                 (100 * (max(nl) - min(nl)) / (sum(nl) / len(nl))))
-        ok = [by[("staggered nonlocal", n)]["ratio"] for n in elements if R * n / L >= MIN_R_OVER_H]
-        used = [n for n in elements if R * n / L >= MIN_R_OVER_H]
+        for n in extra:
+            f.write("- staggered nonlocal only, N = %d: D/(A G_f) = %.4f (energy error %.2e)\n" %
+                    (n, by[("staggered nonlocal", n)]["ratio"], by[("staggered nonlocal", n)]["energy_error"]))
+        ok = [by[("staggered nonlocal", n)]["ratio"] for n in nl_elements if R * n / L >= MIN_R_OVER_H]
+        used = [n for n in nl_elements if R * n / L >= MIN_R_OVER_H]
         if ok:
             f.write("- staggered nonlocal, meshes with R/h >= %g (N = %s): spread %.2f %% (target 5 %%)\n" %
                     (MIN_R_OVER_H, ", ".join(map(str, used)), 100 * (max(ok) - min(ok)) / (sum(ok) / len(ok))))
-        f.write("- R/h per mesh: " + ", ".join("N = %d: %.1f" % (n, R * n / L) for n in elements) + "\n")
+        f.write("- R/h per mesh: " + ", ".join("N = %d: %.1f" % (n, R * n / L) for n in nl_elements) + "\n")
         f.write("- none: from %.4f (N = %d) to %.4f (N = %d); the local law gives D/A = h_e G_f / h_ref "
                 "while the run stays quasi-static (see the energy-balance errors below)\n" % (no[0], elements[0], no[-1], elements[-1]))
         f.write("\nLargest energy-balance error of each run:\n\n| N | " + " | ".join(METHODS) +

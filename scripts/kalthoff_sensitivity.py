@@ -41,6 +41,7 @@ VARIANTS = {
     "v20": ("impact velocity 20 m/s instead of 16.5 (earlier initiation, same G_f)",
             ["Scene/Kalthoff/Impact velocity=20"]),
     "v25": ("impact velocity 25 m/s (earlier initiation, same G_f)", ["Scene/Kalthoff/Impact velocity=25"]),
+    "v12": ("impact velocity 12 m/s (slower loading, same G_f)", ["Scene/Kalthoff/Impact velocity=12"]),
     "erosion99": ("erosion at 99 % instead of 95 %", [M + "Erosion threshold=0.99"]),
 }
 ap = argparse.ArgumentParser()

@@ -39,6 +39,7 @@ ap.add_argument("--reuse", action="store_true")
 ap.add_argument("--only-run", action="store_true", help="run, do not write results/")
 ap.add_argument("--set", action="append", default=[], dest="sets")
 ap.add_argument("--out", default=os.path.join(ROOT, "output", "kalthoff_study"))
+ap.add_argument("--name", default="kalthoff", help="results/<name>.{md,csv}, <name>_paths_*.png, ...")
 args = ap.parse_args()
 MARKER = "## Findings"
 TARGET = 70.0
@@ -124,7 +125,7 @@ cols = ["mesh", "method", "crack_angle_initial_deg", "crack_angle_chord_deg", "i
         "peak_speed_smoothed_over_cR", "dissipated_J_per_m", "eroded_cells", "crack_cells",
         "crack_exited", "notch_y_mm", "notch_tip_x_mm", "energy_error_max", "status"]
 os.makedirs(os.path.join(ROOT, "results"), exist_ok=True)
-with open(os.path.join(ROOT, "results", "kalthoff.csv"), "w", newline="") as f:
+with open(os.path.join(ROOT, "results", args.name + ".csv"), "w", newline="") as f:
     w = csv.writer(f)
     w.writerow(cols)
     for r in rows:
@@ -150,7 +151,7 @@ for method in methods:
     ax.set_ylabel("y (m)")
     ax.set_title("Kalthoff crack paths, %s" % method)
     ax.legend(fontsize=7)
-    fig.savefig(os.path.join(ROOT, "results", "kalthoff_paths_%s.png" % method.replace(" ", "_")), dpi=120)
+    fig.savefig(os.path.join(ROOT, "results", "%s_paths_%s.png" % (args.name, method.replace(" ", "_"))), dpi=120)
     plt.close(fig)
 
 # Speed-accuracy: angle error and crack speed against wall time.
@@ -184,14 +185,14 @@ axs[1].axhline(1, color="k", ls=":", lw=1)
 axs[1].set_ylabel("peak crack speed / c_R")
 fig.suptitle("Kalthoff: accuracy and crack speed against cost")
 fig.tight_layout()
-fig.savefig(os.path.join(ROOT, "results", "kalthoff_speed_accuracy.png"), dpi=120)
+fig.savefig(os.path.join(ROOT, "results", args.name + "_speed_accuracy.png"), dpi=120)
 plt.close(fig)
 
 commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
                         cwd=ROOT).stdout.strip()
 dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], capture_output=True,
                        text=True, cwd=ROOT).stdout.strip()
-md = os.path.join(ROOT, "results", "kalthoff.md")
+md = os.path.join(ROOT, "results", args.name + ".md")
 findings = ""
 if os.path.exists(md):
     old = open(md).read()
@@ -200,6 +201,8 @@ if os.path.exists(md):
 with open(md, "w") as f:
     f.write("# Kalthoff-Winkler replay (prm/kalthoff.prm)\n\n")
     extra = "".join(' --set "%s"' % s for s in args.sets)
+    if args.name != "kalthoff":
+        extra += " --name %s --out %s" % (args.name, os.path.relpath(args.out, ROOT))
     f.write("Produced by `/usr/bin/python3 scripts/kalthoff_study.py --meshes %s --methods \"%s\" "
             "--none-meshes %s --unstructured %s --ranks %d%s` at commit `%s`%s, on the shared 2-core "
             "development machine (wall times are indicative only: other jobs were running).\n\n"
@@ -222,7 +225,7 @@ with open(md, "w") as f:
                                   for c in cols) + " |\n")
     f.write("\nReference: experiment about 70 deg; seed 69.8 deg (rescaling), 65.2 deg (nonlocal); "
             "c_R = 2803 m/s.\n\nFigures: " + ", ".join(
-                "`kalthoff_paths_%s.png`" % m.replace(" ", "_") for m in methods) +
-            ", `kalthoff_speed_accuracy.png`\n\n")
+                "`%s_paths_%s.png`" % (args.name, m.replace(" ", "_")) for m in methods) +
+            ", `%s_speed_accuracy.png`\n\n" % args.name)
     f.write(findings if findings else MARKER + " (hand-written)\n\n(to be written)\n")
-print("wrote results/kalthoff.csv, results/kalthoff.md")
+print("wrote results/%s.csv, results/%s.md" % (args.name, args.name))
