@@ -38,6 +38,8 @@ ap.add_argument("--ranks", type=int, default=1)
 ap.add_argument("--reuse", action="store_true")
 ap.add_argument("--only-run", action="store_true", help="run, do not write results/")
 ap.add_argument("--set", action="append", default=[], dest="sets")
+ap.add_argument("--skip", action="append", default=[],
+                help="leave out one run, as METHOD:MESH, e.g. 'staggered nonlocal:200x200'")
 ap.add_argument("--out", default=os.path.join(ROOT, "output", "kalthoff_study"))
 ap.add_argument("--name", default="kalthoff", help="results/<name>.{md,csv}, <name>_paths_*.png, ...")
 args = ap.parse_args()
@@ -69,6 +71,7 @@ for method in split(args.methods):
 for n in split(args.none_meshes):
     runs.append(("%sx%s" % (n, n), "none", ["Scene/Kalthoff/Cells=%s" % n]))
 
+runs = [r for r in runs if "%s:%s" % (r[1], r[0]) not in args.skip]
 rows = []
 for mesh, method, sets in runs:
     out = os.path.join(args.out, "%s_%s" % (method.replace(" ", "_"), mesh.replace(" ", "_")))
@@ -200,7 +203,7 @@ if os.path.exists(md):
         findings = old[old.index(MARKER):]
 with open(md, "w") as f:
     f.write("# Kalthoff-Winkler replay (prm/kalthoff.prm)\n\n")
-    extra = "".join(' --set "%s"' % s for s in args.sets)
+    extra = "".join(' --set "%s"' % s for s in args.sets) + "".join(' --skip "%s"' % s for s in args.skip)
     if args.name != "kalthoff":
         extra += " --name %s --out %s" % (args.name, os.path.relpath(args.out, ROOT))
     f.write("Produced by `/usr/bin/python3 scripts/kalthoff_study.py --meshes %s --methods \"%s\" "
