@@ -160,27 +160,30 @@ for method in methods:
 # Speed-accuracy: angle error and crack speed against wall time.
 fig, axs = plt.subplots(1, 2, figsize=(10, 4.2))
 marks = {"rescaling": "o", "staggered nonlocal": "s", "none": "^"}
+colors = {"rescaling": "C0", "staggered nonlocal": "C3", "none": "C2"}
 for method in methods:
     ok = [r for r in rows if r["method"] == method and r["status"] == "ok"]
     if not ok:
         continue
     t = [r["wall_s"] for r in ok]
-    axs[0].plot(t, [abs(r["crack_angle_near_deg"] - TARGET) for r in ok], marks.get(method, "x"),
-                label=method + " (near, 10 mm)")
+    c = colors.get(method, "k")
     axs[0].plot(t, [abs(r["crack_angle_initial_deg"] - TARGET) for r in ok], marks.get(method, "x"),
-                mfc="none", label=method + " (initial, 20 mm)")
-    axs[1].plot(t, [r["peak_speed_over_cR"] for r in ok], marks.get(method, "x"), mfc="none",
+                color=c, label=method + " (initial, 20 mm fit)")
+    axs[0].plot(t, [abs(r["crack_angle_chord_deg"] - TARGET) for r in ok], marks.get(method, "x"),
+                color=c, mfc="none", label=method + " (chord)")
+    axs[1].plot(t, [r["peak_speed_over_cR"] for r in ok], marks.get(method, "x"), color=c, mfc="none",
                 label=method + " (3 us window)")
-    axs[1].plot(t, [r["peak_speed_smoothed_over_cR"] for r in ok], marks.get(method, "x"),
+    axs[1].plot(t, [r["peak_speed_smoothed_over_cR"] for r in ok], marks.get(method, "x"), color=c,
                 label=method + " (10 us window)")
     for r in ok:
-        axs[0].annotate(r["mesh"], (r["wall_s"], abs(r["crack_angle_near_deg"] - TARGET)), fontsize=6)
+        axs[0].annotate(r["mesh"], (r["wall_s"], abs(r["crack_angle_initial_deg"] - TARGET)), fontsize=6)
         axs[1].annotate(r["mesh"], (r["wall_s"], r["peak_speed_smoothed_over_cR"]), fontsize=6)
 for ax in axs:
     ax.set_xscale("log")
     ax.set_xlabel("wall time (s, 1 rank, shared machine)")
     ax.legend(fontsize=6)
 axs[0].set_yscale("symlog", linthresh=1)
+axs[0].set_ylim(0, 200)
 axs[0].axhline(5, color="k", ls=":", lw=1)
 axs[0].set_ylabel("|crack angle - 70 deg| (deg)")
 axs[1].set_yscale("log")
