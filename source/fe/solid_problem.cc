@@ -8,10 +8,12 @@
 #include <fracas/core/input_error.h>
 #include <fracas/fe/solid_problem.h>
 #include <fracas/fe/staggered_nonlocal.h>
+#include <fracas/material/corotational.h>
 #include <fracas/material/elasticity.h>
 
 #include <fstream>
 #include <limits>
+#include <sstream>
 
 namespace fracas
 {
@@ -40,6 +42,12 @@ namespace fracas
     prm.declare_entry("Quadrature", "full", Patterns::Selection("full|one point"),
                       "full: 2^dim Gauss points per Q1 cell; one point: centroid quadrature "
                       "with Flanagan-Belytschko hourglass stiffness.");
+    prm.declare_entry("Kinematics", "small strain", Patterns::Selection("small strain|corotational"),
+                      "small strain: the material as the .prm names it. corotational: wrap it in "
+                      "the corotational finite-strain decorator (issue 6, seed Box 2.1; its "
+                      "'Material model/Corotational/Minimum Jacobian' applies), so that any scene "
+                      "runs geometrically nonlinear. A material named 'corotational' is always "
+                      "finite strain.");
     prm.declare_entry("Hourglass coefficient", "0.05", Patterns::Double(0., 1.),
                       "Hourglass stiffness kappa (one-point quadrature only): the hourglass "
                       "modes get kappa * C_max * V * (b:b) / n_vertices.");
@@ -61,6 +69,7 @@ namespace fracas
     one_point             = prm.get("Quadrature") == "one point";
     hourglass_coefficient = prm.get_double("Hourglass coefficient");
     mass_scaling_dt       = prm.get_double("Mass scaling time step");
+    const bool corotational_kinematics = prm.get("Kinematics") == "corotational";
     prm.leave_subsection();
 
     prm.enter_subsection("Material model");
@@ -69,6 +78,16 @@ namespace fracas
     prm.enter_subsection(MaterialRegistry<dim>::subsection_name(material_name));
     material->parse_parameters(prm);
     prm.leave_subsection();
+    if (corotational_kinematics && !material->finite_strain()) // Kinematics = corotational
+      {
+        prm.enter_subsection("Corotational");
+        const double jmin = prm.get_double("Minimum Jacobian");
+        prm.leave_subsection();
+        auto wrapper = std::make_unique<Corotational<dim>>();
+        wrapper->set_base(std::move(material), material_name, jmin);
+        material      = std::move(wrapper);
+        material_name = "corotational(" + material_name + ")";
+      }
     prm.leave_subsection();
     MaterialContext context;
     context.dim   = dim;
@@ -562,6 +581,8 @@ namespace fracas
                                                 VectorType &f, const double time,
                                                 const double time_step)
   {
+    if (material->finite_strain()) // corotational kinematics (issue 6): see the end of this file
+      return internal_force_finite_strain(u, u_old, f, time, time_step);
     if (nonlocal) // staggered nonlocal pre-pass: neighbours' converged values (eq. 4.45)
       nonlocal->update();
     ForceTotals                  totals;
@@ -817,6 +838,140 @@ namespace fracas
         std::ofstream pvd(directory + "/solution.pvd");
         DataOutBase::write_pvd_record(pvd, pvd_records);
       }
+  }
+
+
+  // ---- finite strain (issue 6, seed Box 2.1) ------------------------------------------------
+  // Same cell loop as internal_force(), but: F_{n+1} = I + grad_X u_{n+1} and F_{n+1/2} =
+  // I + grad_X (u_n + u_{n+1}) / 2 at each point (step 1); the strain increment from the B
+  // matrix of the mid-step configuration, sym(grad_X (u_{n+1} - u_n) F_{n+1/2}^-1) (step 3);
+  // and the internal force on the current configuration, f_I = int sigma grad_x N_I dv
+  // = int J sigma F^-T grad_X N_I dV (first Piola-Kirchhoff stress on the reference cell).
+  // Hourglass forces as in small strain: the Flanagan-Belytschko vectors are orthogonal to
+  // every linear field, rigid rotations included, so a rotating cell gets none.
+  // An inverted or nearly singular point (polar_decomposition) stops the run on every rank
+  // with NumericalFailure naming the cell.
+  template <int dim>
+  ForceTotals SolidProblem<dim>::internal_force_finite_strain(const VectorType &u,
+                                                              const VectorType &u_old, VectorType &f,
+                                                              const double time,
+                                                              const double time_step)
+  {
+    if (nonlocal)
+      nonlocal->update();
+    ForceTotals                              totals;
+    const unsigned int                       nd = fe.n_dofs_per_cell();
+    static thread_local MaterialInputs<dim>  in;
+    static thread_local MaterialOutputs<dim> out;
+    in.resize(n_q);
+    out.resize(n_q);
+    in.time         = time;
+    in.time_step    = time_step;
+    in.need_tangent = false;
+    std::vector<double> ul(nd), uo(nd), fl(nd);
+    std::string         failure;
+    f = 0.;
+    for (CellCache &c : cells)
+      {
+        if (c.eroded)
+          {
+            totals.dissipated_energy += c.eroded_energy;
+            continue;
+          }
+        for (unsigned int i = 0; i < nd; ++i)
+          {
+            ul[i] = u(c.dofs[i]);
+            uo[i] = u_old(c.dofs[i]);
+          }
+        in.element_size = c.element_size;
+        for (unsigned int q = 0; q < n_q; ++q)
+          {
+            Tensor<2, dim> H1, H0; // grad_X u at n+1 and n
+            const double  *g = &c.grad[q * n_v * dim];
+            for (unsigned int i = 0; i < nd; ++i)
+              for (unsigned int b = 0; b < dim; ++b)
+                {
+                  H1[dof_component[i]][b] += ul[i] * g[dof_vertex[i] * dim + b];
+                  H0[dof_component[i]][b] += uo[i] * g[dof_vertex[i] * dim + b];
+                }
+            const Tensor<2, dim> I     = unit_symmetric_tensor<dim>();
+            in.F[q]                    = I + H1;
+            in.F_mid[q]                = I + 0.5 * (H0 + H1);
+            const double J_mid         = determinant(in.F_mid[q]);
+            in.strain_increment[q]     = symmetrize(Tensor<2, dim>(
+              (H1 - H0) * (std::abs(J_mid) > 0 ? invert(in.F_mid[q]) : I))); // J_mid = 0 fails below
+            in.strain[q]               = symmetrize(H1); // small-strain measure (output only)
+            in.position[q]             = c.center;
+            QuadraturePointState<dim> *p = c.points[q];
+            in.committed[q] = make_array_view(std::as_const(p->committed));
+            in.state[q]     = make_array_view(p->state);
+          }
+        try
+          {
+            material->evaluate(in, out);
+          }
+        catch (const NumericalFailure &e)
+          {
+            std::ostringstream where;
+            where << e.what() << " [cell centred at (" << c.center << ")]";
+            failure = where.str();
+            break;
+          }
+        std::fill(fl.begin(), fl.end(), 0.);
+        for (unsigned int q = 0; q < n_q; ++q)
+          {
+            QuadraturePointState<dim> *p = c.points[q];
+            p->stress                    = out.stress[q];
+            p->strain                    = in.strain[q];
+            p->stored_energy             = out.stored_energy_density[q];
+            p->dissipated_energy         = out.dissipated_energy_density[q];
+            totals.stored_energy += out.stored_energy_density[q] * c.JxW[q];
+            totals.dissipated_energy += out.dissipated_energy_density[q] * c.JxW[q];
+            const Tensor<2, dim> P =
+              determinant(in.F[q]) * Tensor<2, dim>(out.stress[q]) * transpose(invert(in.F[q]));
+            const double *g = &c.grad[q * n_v * dim];
+            for (unsigned int i = 0; i < nd; ++i)
+              {
+                const unsigned int v = dof_vertex[i], a = dof_component[i];
+                double             s = 0;
+                for (unsigned int b = 0; b < dim; ++b)
+                  s += P[a][b] * g[v * dim + b];
+                fl[i] += s * c.JxW[q];
+              }
+          }
+        totals.qp_updates += n_q;
+        if (one_point)
+          {
+            const unsigned int nm = c.gamma.size() / n_v;
+            for (unsigned int al = 0; al < nm; ++al)
+              {
+                double qa[3] = {0, 0, 0};
+                for (unsigned int i = 0; i < nd; ++i)
+                  qa[dof_component[i]] += ul[i] * c.gamma[al * n_v + dof_vertex[i]];
+                for (unsigned int i = 0; i < nd; ++i)
+                  fl[i] += c.hourglass_stiffness * qa[dof_component[i]] *
+                           c.gamma[al * n_v + dof_vertex[i]];
+                for (unsigned int d = 0; d < dim; ++d)
+                  totals.hourglass_energy += 0.5 * c.hourglass_stiffness * qa[d] * qa[d];
+              }
+          }
+        f.add(c.dofs, fl);
+      }
+    // Collective: every rank stops, with the message of the lowest failing rank.
+    const int rank = Utilities::MPI::this_mpi_process(comm);
+    const int first = Utilities::MPI::min(failure.empty() ? 1 << 30 : rank, comm);
+    if (first != 1 << 30)
+      {
+        unsigned int length = failure.size();
+        MPI_Bcast(&length, 1, MPI_UNSIGNED, first, comm);
+        failure.resize(length);
+        MPI_Bcast(failure.data(), length, MPI_CHAR, first, comm);
+        const unsigned long step = time_step > 0. ? std::lround(time / time_step) : 0;
+        throw NumericalFailure(failure, step, time);
+      }
+    f.compress(VectorOperation::add);
+    totals.stored_energy += totals.hourglass_energy;
+    return totals;
   }
 
   template class SolidProblem<2>;

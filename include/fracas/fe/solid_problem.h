@@ -209,6 +209,11 @@ namespace fracas
     double                    dt_critical = 0, dt_estimate = 0;
     std::vector<std::pair<double, std::string>> pvd_records;
 
+    /** internal_force() when material->finite_strain() (issue 6): F at n+1 and n+1/2, the
+        mid-step strain increment (seed Box 2.1), force on the current configuration. */
+    ForceTotals internal_force_finite_strain(const VectorType &u_ghosted,
+                                             const VectorType &u_old_ghosted, VectorType &f,
+                                             double time, double time_step);
     void setup_cells();
     void setup_constraints();
     void setup_traction();

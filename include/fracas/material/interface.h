@@ -60,6 +60,10 @@ namespace fracas
       position.resize(n);
       committed.resize(n);
       state.resize(n);
+      // Finite-strain kinematics (issue 6): filled only for a material whose finite_strain()
+      // is true; sized here so that a point-level caller can set them.
+      F.resize(n);
+      F_mid.resize(n);
     }
     unsigned int n_points() const { return strain.size(); }
 
@@ -78,6 +82,13 @@ namespace fracas
     double time_step    = 0.0;
     /** Whether outputs.tangent must be filled (implicit integrators). */
     bool need_tangent = false;
+
+    /** Finite strain only (Material::finite_strain() true; seed Box 2.1 step 1): deformation
+        gradients F_{n+1} and F_{n+1/2} = (F_n + F_{n+1}) / 2. strain_increment is then the
+        spatial increment sym(grad_{x_{n+1/2}} (u_{n+1} - u_n)) of Box 2.1 step 3, in the global
+        frame. Left at their default (zero) on the small-strain path. */
+    std::vector<dealii::Tensor<2, dim>> F;
+    std::vector<dealii::Tensor<2, dim>> F_mid;
   };
 
   template <int dim>
@@ -132,6 +143,11 @@ namespace fracas
     /** Whether (and on which state variables) the material needs the staggered nonlocal
         operator; the default asks for none, so a run pays only for what its .prm asks for. */
     virtual NonlocalRequest nonlocal_request() const { return {}; }
+
+    /** Whether the solver must pass deformation gradients (MaterialInputs::F, F_mid), the
+        mid-step strain increment, and assemble the internal force on the current configuration
+        (the corotational decorator, issue 6). Default false: small strain, unchanged. */
+    virtual bool finite_strain() const { return false; }
 
     /** Whether a point with these internal variables has failed (element erosion). */
     virtual bool point_failed(dealii::ArrayView<const double> /*state*/) const { return false; }
