@@ -108,6 +108,21 @@ def main():
     with open(os.path.join(OUT, "study.json"), "w") as f:
         json.dump(dict(mesh=mesh, loads=[dict(alpha=a, corotational=c, small=sm) for a, c, sm in loads],
                        reference=ref), f, indent=1)
+    # Markdown tables for results/corotational.md.
+    print("\n| mesh (cells) | quadrature | delta/L | elastica | rel. error | steps | KE_end/KE_max | drift last 10 % |")
+    print("|---|---|---|---|---|---|---|---|")
+    for m in mesh:
+        print("| %d x %d | %s | %.5f | %.5f | %+.3f %% | %d | %.1e | %.1e |" % (
+            20 * m["n_thick"], m["n_thick"], m["quadrature"], m["deflection"], ref[1.0],
+            100 * (m["deflection"] - ref[1.0]) / ref[1.0], m["steps"], m["ke_ratio"], m["drift"]))
+    print("\n| PL^2/EI | elastica delta/L | corotational | rel. error | small strain | rel. error | "
+          "f_int time corot / small | wall corot / small |")
+    print("|---|---|---|---|---|---|---|---|")
+    for a, c, sm in loads:
+        print("| %g | %.5f | %.5f | %+.3f %% | %.5f | %+.1f %% | %.2f | %.2f |" % (
+            a, ref[a], c["deflection"], 100 * (c["deflection"] - ref[a]) / ref[a], sm["deflection"],
+            100 * (sm["deflection"] - ref[a]) / ref[a], c["force_time"] / sm["force_time"],
+            c["wall"] / sm["wall"]))
     try:
         import matplotlib
         matplotlib.use("Agg")

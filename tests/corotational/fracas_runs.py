@@ -45,15 +45,19 @@ for kin in ("corotational", "small strain"):
     res[kin] = h
 hc = res["corotational"]
 K0 = hc["kinetic"][0]
+hs = res["small strain"]
 ratio_c = max(hc["internal"]) / K0
-ratio_s = max(res["small strain"]["internal"]) / K0
 # Corner (1, 1) about the centre (0.5, 0.5) turned by 90 deg -> (0, 1), i.e. u = (-1, 0).
 ux, uy = hc["corner_ux"][-1], hc["corner_uy"][-1]
-print("spin: max internal / initial kinetic energy: corotational %.3g, small strain %.3g; corner u = (%.6f, %.6f)"
-      % (ratio_c, ratio_s, ux, uy))
+sx, sy = hs["corner_ux"][-1], hs["corner_uy"][-1]
+print("spin: max internal / initial kinetic energy: corotational %.3g; corner u = (%.6f, %.6f); "
+      "small strain corner u = (%.6f, %.6f)" % (ratio_c, ux, uy, sx, sy))
 check(ratio_c < 1e-4, "spin: corotational stores no spurious strain energy (%.3g of the kinetic)" % ratio_c)
-check(ratio_s > 1e2, "spin: small strain does (%.3g of the kinetic), the contrast" % ratio_s)
 check(abs(ux + 1.0) < 1e-3 and abs(uy) < 1e-3, "spin: the corner has turned by 90 deg")
+# Contrast: in small strain the skew velocity field makes no strain, hence no centripetal force,
+# and the corner flies off along its initial tangent, u = t v = (pi/4)(-1, 1).
+check(abs(sx + math.pi / 4) < 1e-3 and abs(sy - math.pi / 4) < 1e-3,
+      "spin: small strain does not turn (corner on its tangent), the contrast")
 check(abs(hc["kinetic"][-1] / K0 - 1) < 1e-3, "spin: kinetic energy kept to 1e-3 (%.3g)" % (hc["kinetic"][-1] / K0 - 1))
 
 # 3. Small-strain limit: traction 190 kPa on the right (strain ~ 1e-6), dynamic response.
