@@ -2,7 +2,9 @@
 """Issue 6: large-deflection cantilever under a dead tip load, corotational vs the elastica and
 vs small strain, with the cost ratio measured side by side (results/corotational.{csv,md,png}).
 
-    /usr/bin/python3 scripts/corotational_cantilever.py [build/fracas] [--quick]
+    /usr/bin/python3 scripts/corotational_cantilever.py [build/fracas] [--quick] [--reuse]
+
+(--reuse tabulates the runs already in output/corotational/ instead of rerunning them.)
 
 Beam L x h = 1 x 0.05 m (prm/corotational_cantilever.prm), E = 1e8 Pa, nu = 0, plane strain,
 EI = E h^3/12, load P = alpha EI / L^2 as a uniform traction P/h on the free end. Static
@@ -28,6 +30,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 FRACAS = os.path.abspath(next((a for a in sys.argv[1:] if not a.startswith("--")),
                               os.path.join(ROOT, "build", "fracas")))
 QUICK = "--quick" in sys.argv
+REUSE = "--reuse" in sys.argv
 PRM = os.path.join(ROOT, "prm", "corotational_cantilever.prm")
 OUT = os.path.join(ROOT, "output", "corotational")
 E, h, L = 1e8, 0.05, 1.0
@@ -46,10 +49,13 @@ def run_case(tag, alpha, n_thick, kinematics="corotational", quadrature="full"):
     for s in sets:
         cmd += ["--set", s]
     t0 = time.time()
-    p = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+    if REUSE and os.path.exists(os.path.join(out, "summary.json")):
+        pass  # --reuse: tabulate a run this script made before, without rerunning it
+    else:
+        p = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+        if p.returncode != 0:
+            raise SystemExit("%s failed (%d): %s" % (tag, p.returncode, p.stderr[-1000:]))
     wall = time.time() - t0
-    if p.returncode != 0:
-        raise SystemExit("%s failed (%d): %s" % (tag, p.returncode, p.stderr[-1000:]))
     with open(os.path.join(out, "summary.json")) as f:
         s = json.load(f)
     with open(os.path.join(out, "history.csv")) as f:
@@ -128,9 +134,9 @@ def main():
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         import numpy as np
-        al = np.linspace(0.01, 5.5, 60)
+        al = np.linspace(0.01, 5.5, 23)
         plt.figure(figsize=(5.5, 4))
-        plt.plot(al, [elastica(a)[0] for a in al], "k-", label="elastica")
+        plt.plot(al, [elastica(a, 200)[0] for a in al], "k-", label="elastica")  # plot only
         plt.plot(al, al / 3, "k:", label="linear theory PL^3/3EI")
         plt.plot([a for a, _, _ in loads], [c["deflection"] for _, c, _ in loads], "o", label="corotational Q1")
         plt.plot([a for a, _, _ in loads], [s["deflection"] for _, _, s in loads], "s", mfc="none",
