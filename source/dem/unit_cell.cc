@@ -723,17 +723,17 @@ namespace fracas::dem
     constexpr std::uint64_t format_version = 1;
 
     template <class T>
-    void put(std::ofstream &o, const T &v) { o.write(reinterpret_cast<const char *>(&v), sizeof(T)); }
+    void put(std::ostream &o, const T &v) { o.write(reinterpret_cast<const char *>(&v), sizeof(T)); }
     template <class T>
-    void put_vec(std::ofstream &o, const std::vector<T> &v)
+    void put_vec(std::ostream &o, const std::vector<T> &v)
     {
       put<std::uint64_t>(o, v.size());
       o.write(reinterpret_cast<const char *>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
     }
     template <class T>
-    void get(std::ifstream &in, T &v) { in.read(reinterpret_cast<char *>(&v), sizeof(T)); }
+    void get(std::istream &in, T &v) { in.read(reinterpret_cast<char *>(&v), sizeof(T)); }
     template <class T>
-    void get_vec(std::ifstream &in, std::vector<T> &v)
+    void get_vec(std::istream &in, std::vector<T> &v)
     {
       std::uint64_t n = 0;
       get(in, n);
@@ -749,6 +749,13 @@ namespace fracas::dem
     std::ofstream o(filename, std::ios::binary);
     if (!o)
       throw std::runtime_error("dem::UnitCell::save: cannot open " + filename);
+    save(o);
+    if (!o)
+      throw std::runtime_error("dem::UnitCell::save: write failed for " + filename);
+  }
+
+  void UnitCell::save(std::ostream &o) const
+  {
     put(o, magic);
     put(o, format_version);
     put(o, cell.H);
@@ -767,8 +774,6 @@ namespace fracas::dem
     const std::uint8_t fv = forces_valid ? 1 : 0;
     put(o, fv);
     put_vec(o, x);
-    if (!o)
-      throw std::runtime_error("dem::UnitCell::save: write failed for " + filename);
   }
 
   void UnitCell::load(const std::string &filename)
@@ -776,6 +781,11 @@ namespace fracas::dem
     std::ifstream in(filename, std::ios::binary);
     if (!in)
       throw std::runtime_error("dem::UnitCell::load: cannot open " + filename);
+    load(in, filename);
+  }
+
+  void UnitCell::load(std::istream &in, const std::string &filename)
+  {
     std::uint64_t mg = 0, ver = 0;
     get(in, mg), get(in, ver);
     if (mg != magic || ver != format_version)

@@ -13,6 +13,7 @@
 #include <Eigen/Dense>
 
 #include <cstdint>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -95,6 +96,10 @@ namespace fracas::dem
     // ---- state --------------------------------------------------------------------------
     void save(const std::string &filename) const;
     void load(const std::string &filename);
+    /** The same binary format on a stream (a quadrature point keeps its cell in memory or in
+     *  its own restart file this way); `name` appears in error messages. */
+    void save(std::ostream &out) const;
+    void load(std::istream &in, const std::string &name = "stream");
     bool operator==(const UnitCell &o) const; // bit-identical state (used by tests)
 
     // ---- access -------------------------------------------------------------------------

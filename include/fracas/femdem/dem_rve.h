@@ -1,0 +1,129 @@
+#pragma once
+// Two RVEs (include/fracas/rve/rve.h) built on a periodic DEM unit cell (seed Ch. 2, Box 2.1):
+//
+// `DEM`: one periodic DEM cell per quadrature point, all starting from the same packing
+// (dem_cell_source.h). update() applies the point's strain increment to a copy of the committed
+// cell as an affine velocity gradient over `Apply steps` pseudo-time steps (split into pieces of
+// at most `Maximum strain increment`), relaxes it dynamically until the unbalanced-force index
+// I_uf (eq. 2.57) is below the threshold (Box 2.1 step 4), and returns the homogenized Cauchy
+// stress of eq. 2.44b. It does no rotation: it is driven by whatever increment it is given (the
+// corotational decorator rotates the increment in and the stress out, eqs. 2.60, 2.62). Tangent:
+// the small-strain stiffness probed on the starting cell (a secant-like constant, not consistent).
+// The point's cell lives in memory, or — `State storage = file` — in its own binary restart file
+// per integration point (two alternating files per point: committed and trial).
+//
+// `dem elastic`: the cheap fidelity of adaptive runs: stress = sigma_0 + C : strain, with sigma_0
+// the initial stress of the same packing and C its stiffness measured by six small-strain probes.
+// A point moved from `dem elastic` to `DEM` is handed over by DEM::adopt, which drives a fresh
+// cell from the packing to the point's current strain (a proportional path).
+//
+// Dimension 2 is plane strain: the 2D increment is embedded with zero out-of-plane components.
+#include <fracas/femdem/dem_cell_source.h>
+#include <fracas/rve/rve.h>
+
+#include <atomic>
+#include <memory>
+#include <string>
+
+namespace fracas::femdem
+{
+  template <int dim>
+  class DemPointState : public rve::RVEPointState<dim>
+  {
+  public:
+    std::unique_ptr<rve::RVEPointState<dim>> clone() const override
+    {
+      return std::make_unique<DemPointState<dim>>(*this);
+    }
+    /** [strain, stress, uid, parity, steps, unconverged, I_uf, n_bytes, cell bytes packed in doubles]:
+        the cell is always included (read from its file when it lives out of core). */
+    std::vector<double> save() const override;
+    void                restore(const std::vector<double> &data) override;
+
+    /** The cell (shared between a state and its clones: states are never modified in place).
+        Null when the cell lives in `file`. */
+    std::shared_ptr<const dem::UnitCell> cell;
+    std::string                          file;
+    unsigned long                        uid = 0, steps = 0, unconverged = 0;
+    int                                  parity = 0;
+    double                               unbalanced_force_index = 0.;
+
+    /** The cell, from memory or from its file. */
+    std::shared_ptr<const dem::UnitCell> get_cell() const;
+  };
+
+  /** Counters of one DEM RVE over a run (for the cost reports). */
+  struct DemCounters
+  {
+    std::atomic<unsigned long> updates{0}, steps{0}, unconverged{0}, adoptions{0}, adoption_steps{0};
+  };
+
+  template <int dim>
+  class DemRVE : public rve::RVE<dim>
+  {
+  public:
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void        parse_parameters(dealii::ParameterHandler &prm) override;
+    void        initialize(const MaterialContext &context) override;
+
+    std::unique_ptr<rve::RVEPointState<dim>> create_state(const dealii::Point<dim> &x) const override;
+    std::unique_ptr<rve::RVEPointState<dim>> adopt(const dealii::Point<dim> &x, const dealii::SymmetricTensor<2, dim> &strain,
+                                                   const dealii::SymmetricTensor<2, dim> &stress) const override;
+    void update(const rve::RVEInput<dim> &in, const rve::RVEPointState<dim> &committed,
+                rve::RVEPointState<dim> &updated, rve::RVEOutput<dim> &out) const override;
+    dealii::SymmetricTensor<4, dim> elastic_stiffness() const override;
+    double                          density() const override;
+    double                          relative_cost() const override;
+
+    /** Build in code. */
+    void set_settings(const DemCellSettings &s, bool out_of_core = false, const std::string &directory = "");
+    const DemCellSettings &settings() const { return s; }
+    const DemCellData     &data() const { return *cell; }
+    DemCounters           &counters() const { return count; }
+
+  private:
+    DemCellSettings                    s;
+    bool                               out_of_core = false;
+    std::string                        directory;
+    std::shared_ptr<const DemCellData> cell;
+    mutable std::atomic<unsigned long> next_uid{0};
+    mutable DemCounters                count;
+    void store(DemPointState<dim> &st, dem::UnitCell &&c) const;
+  };
+
+  template <int dim>
+  class DemElasticRVE : public rve::RVE<dim>
+  {
+  public:
+    static void declare_parameters(dealii::ParameterHandler &prm);
+    void        parse_parameters(dealii::ParameterHandler &prm) override;
+    void        initialize(const MaterialContext &context) override;
+
+    std::unique_ptr<rve::RVEPointState<dim>> create_state(const dealii::Point<dim> &x) const override;
+    std::unique_ptr<rve::RVEPointState<dim>> adopt(const dealii::Point<dim> &x, const dealii::SymmetricTensor<2, dim> &strain,
+                                                   const dealii::SymmetricTensor<2, dim> &stress) const override;
+    void update(const rve::RVEInput<dim> &in, const rve::RVEPointState<dim> &committed,
+                rve::RVEPointState<dim> &updated, rve::RVEOutput<dim> &out) const override;
+    dealii::SymmetricTensor<4, dim> elastic_stiffness() const override { return C; }
+    double                          density() const override;
+
+    void                   set_settings(const DemCellSettings &s);
+    const DemCellData     &data() const { return *cell; }
+
+  private:
+    DemCellSettings                    s;
+    std::shared_ptr<const DemCellData> cell;
+    dealii::SymmetricTensor<4, dim>    C;
+    dealii::SymmetricTensor<2, dim>    sigma0;
+  };
+
+  /** The probed 6x6 Voigt stiffness as a rank-4 tensor (dim 2: the plane-strain block). */
+  template <int dim>
+  dealii::SymmetricTensor<4, dim> stiffness_tensor(const Eigen::Matrix<double, 6, 6> &C);
+  /** The dim-block of a 3x3 stress (symmetrized). */
+  template <int dim>
+  dealii::SymmetricTensor<2, dim> block(const Eigen::Matrix3d &s);
+  /** A dim strain (increment) embedded in 3D (plane strain). */
+  template <int dim>
+  Eigen::Matrix3d embed(const dealii::SymmetricTensor<2, dim> &e);
+} // namespace fracas::femdem

@@ -1,0 +1,122 @@
+#pragma once
+// A small quasi-static finite-element problem for FEM×DEM examples: a structured box of Q1 hex
+// elements with one-point (centroid) quadrature and Flanagan–Belytschko hourglass stiffness
+// (seed §2.3.1, seed_notes item 12), any Material<3> at the points (here `rve-driven` with DEM
+// cells), prescribed displacements (scaled by a load factor) and constant normal pressures.
+//
+// Why not the explicit SolidProblem: in the seed (Box 2.1) the coarse problem is explicit with
+// mass scaling and damping only to reach static equilibrium; every coarse step costs one DEM
+// relaxation per point. Solving the static equilibrium directly — a quasi-Newton (Broyden)
+// iteration started from the stiffness K_0 of the probed cell, each iterate evaluated from the
+// committed states — reaches the same equilibrium with a few DEM relaxations per load increment,
+// which is what lets these examples run in minutes on one core. Small strain, undeformed geometry.
+//
+// Checkpoint: save() writes u, the quasi-Newton matrix, the increment counter and every point's
+// committed state (for `rve-driven`, its RVE state with the whole DEM cell) into one binary file;
+// restore() reads it into a freshly set-up problem, which then continues bit-identically.
+#include <deal.II/base/point.h>
+#include <deal.II/base/symmetric_tensor.h>
+
+#include <fracas/material/interface.h>
+
+#include <Eigen/Dense>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace fracas::femdem
+{
+  class QuasiStaticBox
+  {
+  public:
+    enum Face
+    {
+      x_min,
+      x_max,
+      y_min,
+      y_max,
+      z_min,
+      z_max
+    };
+    /** u_c = lambda (c + g . x) on the nodes of `face` with x[range_axis] in [lo, hi]. */
+    struct Displacement
+    {
+      Face                  face;
+      unsigned int          component;
+      double                c = 0.;
+      std::array<double, 3> g{{0., 0., 0.}};
+      int                   range_axis = -1;
+      double                lo = -1e300, hi = 1e300;
+    };
+    /** Constant normal pressure p (compression positive) on a face. */
+    struct Pressure
+    {
+      Face   face;
+      double p;
+    };
+
+    QuasiStaticBox(Material<3> &material, const std::array<double, 3> &lengths, const std::array<unsigned, 3> &cells,
+                   double hourglass_coefficient = 0.05);
+    void set_boundary_conditions(const std::vector<Displacement> &d, const std::vector<Pressure> &p);
+
+    /** Force tolerance: |residual|_inf <= tol * sigma_ref * (face area of one element). */
+    void set_tolerance(double tol, double sigma_ref, unsigned int max_iterations = 40);
+
+    /** Solve for equilibrium at load factor lambda from the committed state, then commit.
+        Returns whether it converged (within max_iterations). */
+    bool increment(double lambda);
+
+    // ---- results --------------------------------------------------------------------
+    unsigned int n_points() const { return n_el; }
+    const dealii::SymmetricTensor<2, 3> &stress(unsigned int e) const { return sig[e]; }
+    const dealii::SymmetricTensor<2, 3> &strain(unsigned int e) const { return eps_c[e]; }
+    dealii::Point<3> centre(unsigned int e) const { return centres[e]; }
+    /** Volume averages of the point stresses and strains. */
+    dealii::SymmetricTensor<2, 3> average_stress() const;
+    dealii::SymmetricTensor<2, 3> average_strain() const;
+    /** Sum of (f_int - f_ext) over the nodes of a face, component c (the reaction). */
+    double reaction(Face f, unsigned int c) const;
+    /** Sum of the internal force over the dofs prescribed by displacement condition b (the
+        force the support or footing applies). */
+    double support_force(unsigned int b) const;
+    unsigned int last_iterations() const { return iterations; }
+    unsigned long total_iterations() const { return all_iterations; }
+    unsigned int n_increments() const { return n_inc; }
+    double       load_factor() const { return lambda_c; }
+    double       residual_norm() const { return last_residual; }
+    /** The committed flat state of point e (for rve-driven: [slot, id, generation, ...]). */
+    const std::vector<double> &committed_state(unsigned int e) const { return q_committed[e]; }
+
+    // ---- checkpoint ------------------------------------------------------------------
+    void save(const std::string &file) const;
+    void restore(const std::string &file);
+
+  private:
+    Material<3>                         &material;
+    std::array<double, 3>                L, h;
+    std::array<unsigned, 3>              n;
+    unsigned int                         n_nodes = 0, n_el = 0, n_dof = 0;
+    double                               V = 0., k_hg = 0., kappa = 0.05;
+    std::vector<std::array<unsigned, 8>> el;
+    std::vector<dealii::Point<3>>        x, centres;
+    double                               dN[8][3]; // shape gradients at the centroid
+    double                               gam[4][8];
+    std::vector<Displacement>            disp;
+    std::vector<Pressure>                pres;
+    std::vector<int>                     prescribed; // index into disp, or -1
+    std::vector<unsigned int>            free_dofs;
+    Eigen::VectorXd                      u, u_c, f_ext;
+    Eigen::MatrixXd                      Jinv; // quasi-Newton inverse on the free dofs
+    std::vector<std::vector<double>>     q_committed, q_trial;
+    std::vector<dealii::SymmetricTensor<2, 3>> sig, eps_c, eps_trial, sig_trial;
+    Eigen::VectorXd                      F; // f_int - f_ext at the last converged state
+    double                               tol = 5e-3, sigma_ref = 1., lambda_c = 0., last_residual = 0.;
+    unsigned int                         max_it = 40, iterations = 0, n_inc = 0;
+    unsigned long                        all_iterations = 0;
+
+    bool            on_face(unsigned node, Face f) const;
+    Eigen::VectorXd internal_force(const Eigen::VectorXd &u_now); // evaluates the points (trial)
+    void            assemble_initial_jacobian();
+  };
+} // namespace fracas::femdem

@@ -1,0 +1,402 @@
+// Quasi-static structured-box FE problem with one-point hexes (see quasi_static_box.h).
+#include <fracas/core/input_error.h>
+#include <fracas/femdem/quasi_static_box.h>
+#include <fracas/rve/rve_driven.h>
+
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+namespace fracas::femdem
+{
+  QuasiStaticBox::QuasiStaticBox(Material<3> &m, const std::array<double, 3> &lengths,
+                                 const std::array<unsigned, 3> &cells, const double hourglass)
+    : material(m), L(lengths), n(cells), kappa(hourglass)
+  {
+    for (int d = 0; d < 3; ++d)
+      {
+        if (n[d] == 0 || !(L[d] > 0))
+          throw std::invalid_argument("QuasiStaticBox: need positive lengths and cell counts");
+        h[d] = L[d] / n[d];
+      }
+    n_nodes = (n[0] + 1) * (n[1] + 1) * (n[2] + 1);
+    n_el    = n[0] * n[1] * n[2];
+    n_dof   = 3 * n_nodes;
+    V       = h[0] * h[1] * h[2];
+    auto id = [&](unsigned i, unsigned j, unsigned k) { return i + (n[0] + 1) * (j + (n[1] + 1) * k); };
+    x.resize(n_nodes);
+    for (unsigned k = 0; k <= n[2]; ++k)
+      for (unsigned j = 0; j <= n[1]; ++j)
+        for (unsigned i = 0; i <= n[0]; ++i)
+          x[id(i, j, k)] = dealii::Point<3>(i * h[0], j * h[1], k * h[2]);
+    for (unsigned k = 0; k < n[2]; ++k)
+      for (unsigned j = 0; j < n[1]; ++j)
+        for (unsigned i = 0; i < n[0]; ++i)
+          {
+            std::array<unsigned, 8> e;
+            for (unsigned a = 0; a < 8; ++a)
+              e[a] = id(i + (a & 1), j + ((a >> 1) & 1), k + ((a >> 2) & 1));
+            el.push_back(e);
+            centres.emplace_back((i + 0.5) * h[0], (j + 0.5) * h[1], (k + 0.5) * h[2]);
+          }
+    // centroid gradients of the trilinear shape functions and the hourglass base vectors
+    // (for a rectangular box the Flanagan-Belytschko gamma vectors equal them)
+    double bb = 0.;
+    for (unsigned a = 0; a < 8; ++a)
+      {
+        const double s[3] = {(a & 1) ? 1. : -1., (a & 2) ? 1. : -1., (a & 4) ? 1. : -1.};
+        for (int d = 0; d < 3; ++d)
+          {
+            dN[a][d] = s[d] / (4. * h[d]);
+            bb += dN[a][d] * dN[a][d];
+          }
+        gam[0][a] = s[0] * s[1];
+        gam[1][a] = s[1] * s[2];
+        gam[2][a] = s[2] * s[0];
+        gam[3][a] = s[0] * s[1] * s[2];
+      }
+    const auto C    = material.elastic_stiffness();
+    double     cmax = 0.;
+    for (unsigned i = 0; i < 3; ++i)
+      cmax = std::max(cmax, C[i][i][i][i]);
+    k_hg = kappa * cmax * V * bb / 8.;
+
+    const unsigned int ns = material.n_state_variables();
+    q_committed.assign(n_el, std::vector<double>(ns, 0.));
+    for (auto &q : q_committed)
+      material.initialize_state(dealii::ArrayView<double>(q.data(), q.size()));
+    q_trial = q_committed;
+    sig.assign(n_el, {});
+    eps_c.assign(n_el, {});
+    eps_trial = eps_c;
+    sig_trial = sig;
+    u   = Eigen::VectorXd::Zero(n_dof);
+    u_c = u;
+    f_ext = Eigen::VectorXd::Zero(n_dof);
+    F     = Eigen::VectorXd::Zero(n_dof);
+    prescribed.assign(n_dof, -1);
+  }
+
+  bool QuasiStaticBox::on_face(const unsigned node, const Face f) const
+  {
+    const int    axis  = f / 2;
+    const double bound = (f % 2) ? L[axis] : 0.;
+    return std::abs(x[node][axis] - bound) < 1e-9 * L[axis];
+  }
+
+  void QuasiStaticBox::set_boundary_conditions(const std::vector<Displacement> &d, const std::vector<Pressure> &p)
+  {
+    disp = d;
+    pres = p;
+    prescribed.assign(n_dof, -1);
+    for (unsigned b = 0; b < disp.size(); ++b)
+      for (unsigned v = 0; v < n_nodes; ++v)
+        if (on_face(v, disp[b].face))
+          {
+            const auto &bc = disp[b];
+            if (bc.range_axis >= 0 && (x[v][bc.range_axis] < bc.lo - 1e-12 || x[v][bc.range_axis] > bc.hi + 1e-12))
+              continue;
+            prescribed[3 * v + bc.component] = b;
+          }
+    free_dofs.clear();
+    for (unsigned i = 0; i < n_dof; ++i)
+      if (prescribed[i] < 0)
+        free_dofs.push_back(i);
+    // pressure loads: -p n A/4 on the four nodes of each element face
+    f_ext.setZero();
+    for (const auto &pr : pres)
+      {
+        const int    axis = pr.face / 2;
+        const double sign = (pr.face % 2) ? 1. : -1.;
+        const double A    = V / h[axis];
+        for (const auto &e : el)
+          {
+            unsigned on = 0;
+            for (unsigned a = 0; a < 8; ++a)
+              on += on_face(e[a], pr.face);
+            if (on == 4)
+              for (unsigned a = 0; a < 8; ++a)
+                if (on_face(e[a], pr.face))
+                  f_ext[3 * e[a] + axis] += -pr.p * sign * A / 4.;
+          }
+      }
+    assemble_initial_jacobian();
+  }
+
+  void QuasiStaticBox::set_tolerance(const double t, const double s, const unsigned int m)
+  {
+    tol       = t;
+    sigma_ref = s;
+    max_it    = m;
+  }
+
+  void QuasiStaticBox::assemble_initial_jacobian()
+  {
+    // K_0 = sum_e V B^T C B + hourglass stiffness, restricted to the free dofs, inverted
+    const auto      C = material.elastic_stiffness();
+    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n_dof, n_dof);
+    for (const auto &e : el)
+      for (unsigned a = 0; a < 8; ++a)
+        for (unsigned b = 0; b < 8; ++b)
+          for (unsigned i = 0; i < 3; ++i)
+            for (unsigned k = 0; k < 3; ++k)
+              {
+                double kab = 0.;
+                for (unsigned j = 0; j < 3; ++j)
+                  for (unsigned l = 0; l < 3; ++l)
+                    kab += dN[a][j] * C[i][j][k][l] * dN[b][l];
+                kab *= V;
+                if (i == k)
+                  for (unsigned m = 0; m < 4; ++m)
+                    kab += k_hg * gam[m][a] * gam[m][b];
+                K(3 * e[a] + i, 3 * e[b] + k) += kab;
+              }
+    const unsigned  nf = free_dofs.size();
+    Eigen::MatrixXd Kf(nf, nf);
+    for (unsigned i = 0; i < nf; ++i)
+      for (unsigned j = 0; j < nf; ++j)
+        Kf(i, j) = K(free_dofs[i], free_dofs[j]);
+    Jinv = nf ? Eigen::MatrixXd(Kf.inverse()) : Eigen::MatrixXd();
+  }
+
+  Eigen::VectorXd QuasiStaticBox::internal_force(const Eigen::VectorXd &un)
+  {
+    MaterialInputs<3>  in(n_el);
+    MaterialOutputs<3> out(n_el);
+    for (unsigned e = 0; e < n_el; ++e)
+      {
+        dealii::SymmetricTensor<2, 3> eps;
+        for (unsigned a = 0; a < 8; ++a)
+          for (unsigned i = 0; i < 3; ++i)
+            for (unsigned j = i; j < 3; ++j)
+              eps[i][j] += 0.5 * (un[3 * el[e][a] + i] * dN[a][j] + un[3 * el[e][a] + j] * dN[a][i]);
+        eps_trial[e]           = eps;
+        in.strain[e]           = eps;
+        in.strain_increment[e] = eps - eps_c[e];
+        in.position[e]         = centres[e];
+        q_trial[e]             = q_committed[e];
+        in.committed[e]        = dealii::ArrayView<const double>(q_committed[e].data(), q_committed[e].size());
+        in.state[e]            = dealii::ArrayView<double>(q_trial[e].data(), q_trial[e].size());
+      }
+    in.element_size = std::cbrt(V);
+    in.time         = 0.;
+    in.time_step    = 1.;
+    material.evaluate(in, out);
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(n_dof);
+    for (unsigned e = 0; e < n_el; ++e)
+      {
+        sig_trial[e] = out.stress[e];
+        for (unsigned i = 0; i < 3; ++i)
+          for (unsigned j = 0; j < 3; ++j)
+            if (!std::isfinite(out.stress[e][i][j]))
+              throw NumericalFailure("FEM x DEM: non-finite stress at point " + std::to_string(e), 0, 0.);
+        for (unsigned a = 0; a < 8; ++a)
+          for (unsigned i = 0; i < 3; ++i)
+            {
+              double fi = 0.;
+              for (unsigned j = 0; j < 3; ++j)
+                fi += out.stress[e][i][j] * dN[a][j];
+              double hg = 0.;
+              for (unsigned m = 0; m < 4; ++m)
+                {
+                  double q = 0.;
+                  for (unsigned b = 0; b < 8; ++b)
+                    q += gam[m][b] * un[3 * el[e][b] + i];
+                  hg += k_hg * gam[m][a] * q;
+                }
+              f[3 * el[e][a] + i] += V * fi + hg;
+            }
+      }
+    return f;
+  }
+
+  bool QuasiStaticBox::increment(const double lambda)
+  {
+    u = u_c;
+    for (unsigned i = 0; i < n_dof; ++i)
+      if (prescribed[i] >= 0)
+        {
+          const auto  &bc = disp[prescribed[i]];
+          const auto  &p  = x[i / 3];
+          u[i]            = lambda * (bc.c + bc.g[0] * p[0] + bc.g[1] * p[1] + bc.g[2] * p[2]);
+        }
+    const unsigned  nf    = free_dofs.size();
+    const double    limit = tol * sigma_ref * std::min({h[0] * h[1], h[1] * h[2], h[0] * h[2]});
+    Eigen::VectorXd r(nf), r_prev(nf), du(nf);
+    Eigen::VectorXd Fv;
+    bool            converged = false;
+    iterations                = 0;
+    for (unsigned it = 0;; ++it)
+      {
+        Fv = internal_force(u) - f_ext;
+        ++iterations;
+        for (unsigned k = 0; k < nf; ++k)
+          r[k] = Fv[free_dofs[k]];
+        last_residual = nf ? r.lpNorm<Eigen::Infinity>() : 0.;
+        if (last_residual <= limit)
+          {
+            converged = true;
+            break;
+          }
+        if (it >= max_it)
+          break;
+        if (it > 0)
+          {
+            // good Broyden update of the inverse: s = du, y = r - r_prev
+            const Eigen::VectorXd y   = r - r_prev;
+            const Eigen::VectorXd Jy  = Jinv * y;
+            const double          den = du.dot(Jy);
+            if (std::abs(den) > 1e-300)
+              Jinv += (du - Jy) * (du.transpose() * Jinv) / den;
+          }
+        du = -(Jinv * r);
+        for (unsigned k = 0; k < nf; ++k)
+          u[free_dofs[k]] += du[k];
+        r_prev = r;
+      }
+    all_iterations += iterations;
+    // commit (also when not converged: reported by the caller)
+    q_committed = q_trial;
+    eps_c       = eps_trial;
+    sig         = sig_trial;
+    u_c         = u;
+    F           = Fv;
+    lambda_c    = lambda;
+    ++n_inc;
+    return converged;
+  }
+
+  dealii::SymmetricTensor<2, 3> QuasiStaticBox::average_stress() const
+  {
+    dealii::SymmetricTensor<2, 3> s;
+    for (const auto &t : sig)
+      s += t;
+    return s / double(n_el);
+  }
+
+  dealii::SymmetricTensor<2, 3> QuasiStaticBox::average_strain() const
+  {
+    dealii::SymmetricTensor<2, 3> s;
+    for (const auto &t : eps_c)
+      s += t;
+    return s / double(n_el);
+  }
+
+  double QuasiStaticBox::reaction(const Face f, const unsigned int c) const
+  {
+    double r = 0.;
+    for (unsigned v = 0; v < n_nodes; ++v)
+      if (on_face(v, f))
+        r += F[3 * v + c];
+    return r;
+  }
+
+  double QuasiStaticBox::support_force(const unsigned int b) const
+  {
+    double r = 0.;
+    for (unsigned i = 0; i < n_dof; ++i)
+      if (prescribed[i] == int(b))
+        r += F[i] + f_ext[i];
+    return r;
+  }
+
+  // ------------------------------------------------------------------------- checkpoint
+  namespace
+  {
+    constexpr std::uint64_t magic = 0x6665646d32636b70ULL;
+    template <class T>
+    void put(std::ostream &o, const T &v)
+    {
+      o.write(reinterpret_cast<const char *>(&v), sizeof(T));
+    }
+    void put_vec(std::ostream &o, const double *p, std::uint64_t n)
+    {
+      put(o, n);
+      o.write(reinterpret_cast<const char *>(p), static_cast<std::streamsize>(n * sizeof(double)));
+    }
+    template <class T>
+    void get(std::istream &i, T &v)
+    {
+      i.read(reinterpret_cast<char *>(&v), sizeof(T));
+    }
+    std::vector<double> get_vec(std::istream &i)
+    {
+      std::uint64_t n = 0;
+      get(i, n);
+      if (!i || n > (1ULL << 34))
+        throw std::runtime_error("FEM x DEM checkpoint: corrupt file");
+      std::vector<double> v(n);
+      i.read(reinterpret_cast<char *>(v.data()), static_cast<std::streamsize>(n * sizeof(double)));
+      return v;
+    }
+  } // namespace
+
+  void QuasiStaticBox::save(const std::string &file) const
+  {
+    std::ofstream o(file, std::ios::binary);
+    if (!o)
+      throw std::runtime_error("FEM x DEM checkpoint: cannot write " + file);
+    put(o, magic);
+    put<std::uint64_t>(o, n_dof);
+    put<std::uint64_t>(o, n_el);
+    put<std::uint64_t>(o, n_inc);
+    put<std::uint64_t>(o, all_iterations);
+    put(o, lambda_c);
+    put_vec(o, u_c.data(), u_c.size());
+    put_vec(o, F.data(), F.size());
+    put_vec(o, Jinv.data(), Jinv.size());
+    const auto *rd = dynamic_cast<const rve::RveDriven<3> *>(&material);
+    for (unsigned e = 0; e < n_el; ++e)
+      {
+        put_vec(o, q_committed[e].data(), q_committed[e].size());
+        put_vec(o, &eps_c[e].access_raw_entry(0), 6);
+        put_vec(o, &sig[e].access_raw_entry(0), 6);
+        std::vector<double> extra;
+        if (rd)
+          extra = rd->save_point(dealii::ArrayView<const double>(q_committed[e].data(), q_committed[e].size()));
+        put_vec(o, extra.data(), extra.size());
+      }
+    if (!o)
+      throw std::runtime_error("FEM x DEM checkpoint: write failed for " + file);
+  }
+
+  void QuasiStaticBox::restore(const std::string &file)
+  {
+    std::ifstream in(file, std::ios::binary);
+    if (!in)
+      throw std::runtime_error("FEM x DEM checkpoint: cannot open " + file);
+    std::uint64_t mg = 0, nd = 0, ne = 0, ni = 0, na = 0;
+    get(in, mg), get(in, nd), get(in, ne), get(in, ni), get(in, na);
+    if (mg != magic || nd != n_dof || ne != n_el)
+      throw std::runtime_error("FEM x DEM checkpoint: " + file + " does not belong to this mesh");
+    n_inc          = ni;
+    all_iterations = na;
+    get(in, lambda_c);
+    auto uv = get_vec(in), Fv = get_vec(in), Jv = get_vec(in);
+    if (uv.size() != n_dof || Fv.size() != n_dof || Jv.size() != std::size_t(Jinv.size()))
+      throw std::runtime_error("FEM x DEM checkpoint: sizes differ (other boundary conditions?)");
+    u_c  = Eigen::Map<Eigen::VectorXd>(uv.data(), n_dof);
+    u    = u_c;
+    F    = Eigen::Map<Eigen::VectorXd>(Fv.data(), n_dof);
+    Jinv = Eigen::Map<Eigen::MatrixXd>(Jv.data(), Jinv.rows(), Jinv.cols());
+    const auto *rd = dynamic_cast<const rve::RveDriven<3> *>(&material);
+    for (unsigned e = 0; e < n_el; ++e)
+      {
+        q_committed[e] = get_vec(in);
+        const auto es = get_vec(in), ss = get_vec(in);
+        for (unsigned k = 0; k < 6; ++k)
+          {
+            eps_c[e].access_raw_entry(k) = es.at(k);
+            sig[e].access_raw_entry(k)   = ss.at(k);
+          }
+        const auto extra = get_vec(in);
+        if (rd)
+          rd->restore_point(static_cast<unsigned>(q_committed[e].at(1)), extra);
+      }
+    if (!in)
+      throw std::runtime_error("FEM x DEM checkpoint: truncated file " + file);
+    q_trial   = q_committed;
+    eps_trial = eps_c;
+    sig_trial = sig;
+  }
+} // namespace fracas::femdem

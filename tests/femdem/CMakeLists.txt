@@ -1,0 +1,2 @@
+fracas_add_unit_test(femdem_dem_rve dem_rve.cc LIBS fracas_femdem)
+fracas_add_unit_test(femdem_one_element one_element.cc LIBS fracas_femdem)

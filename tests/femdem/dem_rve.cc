@@ -1,0 +1,180 @@
+// The DEM and dem-elastic RVEs at one point: stiffness probes against an update, Newton-safe
+// re-evaluation, save/restore and out-of-core files bit-identical, hand-over from dem elastic to
+// DEM, the imperfect cell, bad input.
+#define BOOST_TEST_MODULE femdem_dem_rve
+#include <boost/test/unit_test.hpp>
+
+#include <fracas/core/input_error.h>
+#include <fracas/rve/rve_driven.h>
+
+#include "femdem_test_util.h"
+
+#include <cstring>
+#include <filesystem>
+
+using namespace fracas;
+using namespace fracas::femdem;
+
+namespace
+{
+  std::unique_ptr<DemRVE<3>> make_dem(const DemCellSettings &s, bool file = false, const std::string &dir = "")
+  {
+    auto r = std::make_unique<DemRVE<3>>();
+    r->set_settings(s, file, dir);
+    r->initialize(MaterialContext());
+    return r;
+  }
+  rve::RVEInput<3> increment(double eyy, double exy = 0.)
+  {
+    rve::RVEInput<3> in;
+    in.strain_increment[1][1] = eyy;
+    in.strain_increment[0][1] = exy;
+    return in;
+  }
+  bool same(const dealii::SymmetricTensor<2, 3> &a, const dealii::SymmetricTensor<2, 3> &b)
+  {
+    return std::memcmp(&a.access_raw_entry(0), &b.access_raw_entry(0), 6 * sizeof(double)) == 0;
+  }
+} // namespace
+
+BOOST_AUTO_TEST_CASE(initial_stress_and_probed_stiffness_match_an_update)
+{
+  auto        r  = make_dem(small_cell());
+  const auto &d  = r->data();
+  BOOST_TEST_MESSAGE("grains " << d.cell.n_grains() << " porosity " << d.porosity << " Z " << d.coordination
+                                << " C11 " << d.C(0, 0) << " C12 " << d.C(0, 1) << " C66 " << d.C(5, 5));
+  for (int i = 0; i < 3; ++i)
+    BOOST_TEST(d.stress0(i, i) == -416e3, boost::test_tools::tolerance(0.03));
+  // a stable, positive stiffness: the diagonal dominates
+  for (int i = 0; i < 6; ++i)
+    BOOST_TEST(d.C(i, i) > 0.);
+  BOOST_TEST(d.C(0, 0) > d.C(0, 1));
+  // the tangent the RVE reports is the probe, and a small update follows it
+  auto                 st = r->create_state({});
+  auto                 up = st->clone();
+  rve::RVEOutput<3>    out;
+  r->update(increment(-4e-5), *st, *up, out);
+  const double dsyy = up->stress[1][1] - st->stress[1][1];
+  BOOST_TEST(dsyy / -4e-5 == d.C(1, 1), boost::test_tools::tolerance(0.25));
+  BOOST_TEST(out.tangent[1][1][1][1] == d.C(1, 1));
+  BOOST_TEST(up->strain[1][1] == -4e-5);
+  // fine time step below the critical one of eqs. 2.63-2.64
+  BOOST_TEST(d.cell.time_step() < d.critical_time_step);
+}
+
+BOOST_AUTO_TEST_CASE(update_is_const_reevaluation_is_identical)
+{
+  auto              r  = make_dem(small_cell());
+  auto              st = r->create_state({});
+  auto              a = st->clone(), b = st->clone();
+  rve::RVEOutput<3> oa, ob;
+  r->update(increment(-2e-4, 1e-4), *st, *a, oa);
+  r->update(increment(-2e-4, 1e-4), *st, *b, ob); // Newton: again from the same committed state
+  BOOST_TEST(same(oa.stress, ob.stress));
+  BOOST_TEST(oa.stress[1][1] < st->stress[1][1]); // compressed further
+}
+
+BOOST_AUTO_TEST_CASE(save_restore_continues_bit_identically_in_memory_and_in_files)
+{
+  const std::string dir = "femdem_test_states";
+  std::filesystem::remove_all(dir);
+  auto mem  = make_dem(small_cell());
+  auto file = make_dem(small_cell(), true, dir);
+  std::unique_ptr<rve::RVEPointState<3>> sm = mem->create_state({}), sf = file->create_state({});
+  rve::RVEOutput<3>                      om, of;
+  for (int k = 0; k < 3; ++k)
+    {
+      auto tm = sm->clone(), tf = sf->clone();
+      mem->update(increment(-3e-4, 2e-4), *sm, *tm, om);
+      file->update(increment(-3e-4, 2e-4), *sf, *tf, of);
+      BOOST_TEST(same(om.stress, of.stress)); // out-of-core = in memory
+      sm = std::move(tm);
+      sf = std::move(tf);
+    }
+  BOOST_TEST(std::filesystem::exists(dir + "/point_0_1.state"));
+  BOOST_TEST(static_cast<DemPointState<3> &>(*sf).cell == nullptr); // lives in its file
+  // flat save -> restore into a fresh state; the next update is bit-identical
+  const std::vector<double> flat = sf->save();
+  auto                      re   = mem->create_state({});
+  re->restore(flat);
+  BOOST_TEST(same(re->stress, sm->stress));
+  auto a = sm->clone(), b = re->clone();
+  mem->update(increment(-3e-4), *sm, *a, om);
+  mem->update(increment(-3e-4), *re, *b, of);
+  BOOST_TEST(same(om.stress, of.stress));
+  BOOST_TEST((*static_cast<DemPointState<3> &>(*a).get_cell() == *static_cast<DemPointState<3> &>(*b).get_cell()));
+  std::vector<double> bad(flat.begin(), flat.end() - 1);
+  BOOST_CHECK_THROW(re->restore(bad), std::invalid_argument);
+  std::filesystem::remove_all(dir);
+}
+
+BOOST_AUTO_TEST_CASE(dem_elastic_hands_a_point_to_its_dem_cell)
+{
+  // slot 1: dem elastic, slot 2: DEM; the point switches after 2 increments (by request)
+  auto el = std::make_unique<DemElasticRVE<3>>();
+  el->set_settings(small_cell());
+  auto dm = std::make_unique<DemRVE<3>>();
+  dm->set_settings(small_cell());
+  std::vector<std::unique_ptr<rve::RVE<3>>> rves;
+  rves.push_back(std::move(el));
+  rves.push_back(std::move(dm));
+  rve::RveDriven<3> mat;
+  mat.set_rves(std::move(rves), 0);
+  mat.initialize(MaterialContext());
+  const auto         &C = static_cast<const DemElasticRVE<3> &>(mat.rve(0)).data().C;
+  std::vector<double> committed(mat.n_state_variables()), state(committed.size());
+  mat.initialize_state(dealii::ArrayView<double>(committed.data(), committed.size()));
+  MaterialInputs<3>  in(1);
+  MaterialOutputs<3> out(1);
+  dealii::SymmetricTensor<2, 3> eps;
+  std::vector<double>           syy;
+  for (int k = 1; k <= 4; ++k)
+    {
+      if (k == 3)
+        mat.request_switch(0, 1);
+      in.strain_increment[0]       = dealii::SymmetricTensor<2, 3>();
+      in.strain_increment[0][1][1] = -5e-5;
+      eps += in.strain_increment[0];
+      in.strain[0]    = eps;
+      in.committed[0] = dealii::ArrayView<const double>(committed.data(), committed.size());
+      in.state[0]     = dealii::ArrayView<double>(state.data(), state.size());
+      mat.evaluate(in, out);
+      committed = state;
+      syy.push_back(out.stress[0][1][1]);
+    }
+  BOOST_TEST(mat.slot_of(0) == 1u);
+  const double s0 = static_cast<const DemElasticRVE<3> &>(mat.rve(0)).data().stress0(1, 1);
+  BOOST_TEST(syy[1] == s0 - 1e-4 * C(1, 1), boost::test_tools::tolerance(1e-9)); // elastic
+  // the DEM cell brought to eps_yy = -1e-4, then one more increment: close to the elastic line
+  const double el3 = s0 - 1.5e-4 * C(1, 1);
+  BOOST_TEST(std::abs(syy[2] - el3) < 0.3 * std::abs(el3 - s0));
+  BOOST_TEST(static_cast<const DemRVE<3> &>(mat.rve(1)).counters().adoptions == 1u);
+}
+
+BOOST_AUTO_TEST_CASE(imperfect_cell_is_looser_and_reequilibrated)
+{
+  auto        full = make_dem(small_cell());
+  auto        imp  = make_dem(small_cell(10));
+  const auto &a = full->data(), &b = imp->data();
+  BOOST_TEST(b.cell.n_grains() == a.cell.n_grains() - 10);
+  BOOST_TEST(b.porosity > a.porosity);
+  BOOST_TEST(-b.stress0.trace() / 3. == 416e3, boost::test_tools::tolerance(0.03));
+}
+
+BOOST_AUTO_TEST_CASE(missing_packing_file_names_the_parameter)
+{
+  auto s         = small_cell();
+  s.packing_file = "no/such/packing.state";
+  s.where        = "Material model/Rve-driven/RVE 1/DEM";
+  DemRVE<3> r;
+  r.set_settings(s);
+  try
+    {
+      r.initialize(MaterialContext());
+      BOOST_FAIL("no error");
+    }
+  catch (const InputError &e)
+    {
+      BOOST_TEST(std::string(e.what()).find("RVE 1/DEM/Packing file") != std::string::npos);
+    }
+}

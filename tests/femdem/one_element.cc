@@ -1,0 +1,122 @@
+// One hex element with one-point quadrature and a DEM cell at its point (seed §2.3.1 example a):
+// biaxial compression: equilibrium, and the point stress equals the same cell driven by the same
+// increments; a run stopped halfway and restarted from its checkpoint continues bit-identically.
+#define BOOST_TEST_MODULE femdem_one_element
+#include <boost/test/unit_test.hpp>
+
+#include <fracas/femdem/quasi_static_box.h>
+#include <fracas/rve/rve_driven.h>
+
+#include "femdem_test_util.h"
+
+#include <fstream>
+#include <iterator>
+
+using namespace fracas;
+using namespace fracas::femdem;
+using QB = QuasiStaticBox;
+
+namespace
+{
+  std::unique_ptr<rve::RveDriven<3>> dem_material()
+  {
+    auto dm = std::make_unique<DemRVE<3>>();
+    dm->set_settings(small_cell());
+    std::vector<std::unique_ptr<rve::RVE<3>>> rves;
+    rves.push_back(std::move(dm));
+    auto mat = std::make_unique<rve::RveDriven<3>>();
+    mat->set_rves(std::move(rves), 0);
+    mat->initialize(MaterialContext());
+    return mat;
+  }
+  void biaxial(QB &box)
+  {
+    std::vector<QB::Displacement> d = {{QB::y_min, 1, 0., {{0., -1., 0.}}}, {QB::y_max, 1, 0., {{0., -1., 0.}}},
+                                       {QB::x_min, 0}, {QB::z_min, 2}, {QB::z_max, 2}};
+    box.set_boundary_conditions(d, {{QB::x_max, 416e3}});
+    box.set_tolerance(5e-3, 416e3);
+  }
+  std::string read(const std::string &f)
+  {
+    std::ifstream in(f, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  }
+  const double de = 5e-4;
+} // namespace
+
+BOOST_AUTO_TEST_CASE(one_element_biaxial_equilibrium_and_coupling)
+{
+  // The element's point stress must be the stress of the same cell driven directly by the
+  // element's strain increments (the coupling adds nothing), the lateral face must be in
+  // equilibrium with the pressure, and the reaction must equal the point stress. The pure-DEM
+  // laboratory test with a stress servo is printed for comparison: it follows another strain path
+  // inside each increment (axial first, then the servo), see results/fem_dem.md.
+  auto mat = dem_material();
+  QB   box(*mat, {0.01, 0.01, 0.01}, {1, 1, 1});
+  biaxial(box);
+  const auto   &d0    = static_cast<const DemRVE<3> &>(mat->rve(0)).data();
+  dem::UnitCell cell  = d0.cell, servo = d0.cell;
+  const auto    s     = small_cell();
+  dem::RelaxationSettings rs = s.relax;
+  rs.stress_tolerance        = 0.005;
+  rs.max_strain_rate         = 2e-5 / servo.time_step();
+  dealii::SymmetricTensor<2, 3> eps_prev;
+  for (int k = 1; k <= 6; ++k)
+    {
+      BOOST_TEST(box.increment(k * de));
+      const dealii::SymmetricTensor<2, 3> deps = box.strain(0) - eps_prev;
+      eps_prev                                 = box.strain(0);
+      bool   ok;
+      double iuf;
+      drive(cell, embed<3>(deps), s, ok, iuf);
+      dem::MixedControl mc;
+      mc.strain_increment(1, 1) = -de;
+      mc.stress_controlled      = {{true, false, false}};
+      mc.target_stress          = Eigen::Vector3d::Constant(-416e3);
+      dem::quasi_static_increment(servo, mc, 20, rs);
+      const double s_fe = box.reaction(QB::y_max, 1) / 1e-4;
+      BOOST_TEST_MESSAGE("k " << k << " FE sigma_yy " << s_fe << " same cell, same increments " << cell.stress()(1, 1)
+                              << " servo laboratory " << servo.stress()(1, 1) << " FE sigma_xx " << box.stress(0)[0][0]
+                              << " iterations " << box.last_iterations());
+      BOOST_TEST(box.stress(0)[1][1] == cell.stress()(1, 1)); // bit-identical: the coupling adds nothing
+      BOOST_TEST(box.stress(0)[0][0] == -416e3, boost::test_tools::tolerance(0.01)); // lateral equilibrium
+      BOOST_TEST(box.stress(0)[1][1] == s_fe, boost::test_tools::tolerance(1e-6));    // reaction = point stress
+      BOOST_TEST(box.strain(0)[1][1] == -k * de, boost::test_tools::tolerance(1e-9)); // prescribed
+    }
+  BOOST_TEST(box.stress(0)[1][1] < -1.2 * 416e3); // it was really loaded
+}
+
+BOOST_AUTO_TEST_CASE(restart_from_checkpoint_is_bit_identical)
+{
+  const int n = 6;
+  {
+    auto mat = dem_material();
+    QB   full(*mat, {0.01, 0.01, 0.01}, {1, 1, 1});
+    biaxial(full);
+    for (int k = 1; k <= n; ++k)
+      full.increment(k * de);
+    full.save("femdem_full.ckpt");
+  }
+  {
+    auto mat = dem_material();
+    QB   half(*mat, {0.01, 0.01, 0.01}, {1, 1, 1});
+    biaxial(half);
+    for (int k = 1; k <= n / 2; ++k)
+      half.increment(k * de);
+    half.save("femdem_half.ckpt");
+  }
+  {
+    auto mat = dem_material(); // a fresh process-like start: new material, new states
+    QB   rest(*mat, {0.01, 0.01, 0.01}, {1, 1, 1});
+    biaxial(rest);
+    rest.restore("femdem_half.ckpt");
+    BOOST_TEST(rest.n_increments() == unsigned(n / 2));
+    for (int k = n / 2 + 1; k <= n; ++k)
+      rest.increment(k * de);
+    rest.save("femdem_restarted.ckpt");
+  }
+  const std::string a = read("femdem_full.ckpt"), b = read("femdem_restarted.ckpt");
+  BOOST_TEST(a.size() > 10000u); // holds the DEM cell
+  BOOST_TEST((a == b));
+  BOOST_TEST((read("femdem_half.ckpt") != a));
+}
