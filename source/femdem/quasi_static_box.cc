@@ -156,7 +156,8 @@ namespace fracas::femdem
     for (unsigned i = 0; i < nf; ++i)
       for (unsigned j = 0; j < nf; ++j)
         Kf(i, j) = K(free_dofs[i], free_dofs[j]);
-    Jinv = nf ? Eigen::MatrixXd(Kf.inverse()) : Eigen::MatrixXd();
+    Jinv  = nf ? Eigen::MatrixXd(Kf.inverse()) : Eigen::MatrixXd();
+    K0inv = Jinv;
   }
 
   Eigen::VectorXd QuasiStaticBox::internal_force(const Eigen::VectorXd &un)
@@ -213,13 +214,19 @@ namespace fracas::femdem
   bool QuasiStaticBox::increment(const double lambda)
   {
     u = u_c;
+    double du_prescribed = 0.;
     for (unsigned i = 0; i < n_dof; ++i)
       if (prescribed[i] >= 0)
         {
           const auto  &bc = disp[prescribed[i]];
           const auto  &p  = x[i / 3];
           u[i]            = lambda * (bc.c + bc.g[0] * p[0] + bc.g[1] * p[1] + bc.g[2] * p[2]);
+          du_prescribed   = std::max(du_prescribed, std::abs(u[i] - u_c[i]));
         }
+    // Safeguards of the quasi-Newton iteration on a noisy, path-dependent (DEM) response: a step
+    // is at most 3x the largest prescribed displacement change of the increment (a diverging
+    // iterate would otherwise blow a DEM cell up), and K_0^-1 is restored when the residual grows.
+    const double step_cap = 3. * std::max(du_prescribed, 1e-5 * std::min({h[0], h[1], h[2]}));
     const unsigned  nf    = free_dofs.size();
     const double    limit = tol * sigma_ref * std::min({h[0] * h[1], h[1] * h[2], h[0] * h[2]});
     Eigen::VectorXd r(nf), r_prev(nf), du(nf);
@@ -240,7 +247,9 @@ namespace fracas::femdem
           }
         if (it >= max_it)
           break;
-        if (it > 0)
+        if (it > 0 && last_residual > 2. * r_prev.lpNorm<Eigen::Infinity>())
+          Jinv = K0inv; // diverging: start again from the elastic stiffness
+        else if (it > 0)
           {
             // good Broyden update of the inverse: s = du, y = r - r_prev
             const Eigen::VectorXd y   = r - r_prev;
@@ -249,7 +258,10 @@ namespace fracas::femdem
             if (std::abs(den) > 1e-300)
               Jinv += (du - Jy) * (du.transpose() * Jinv) / den;
           }
-        du = -(Jinv * r);
+        du                = -(Jinv * r);
+        const double step = du.lpNorm<Eigen::Infinity>();
+        if (step > step_cap)
+          du *= step_cap / step;
         for (unsigned k = 0; k < nf; ++k)
           u[free_dofs[k]] += du[k];
         r_prev = r;

@@ -108,6 +108,7 @@ namespace fracas::femdem
     std::vector<unsigned int>            free_dofs;
     Eigen::VectorXd                      u, u_c, f_ext;
     Eigen::MatrixXd                      Jinv; // quasi-Newton inverse on the free dofs
+    Eigen::MatrixXd                      K0inv; // its start, K_0^-1 (restored when the iteration diverges)
     std::vector<std::vector<double>>     q_committed, q_trial;
     std::vector<dealii::SymmetricTensor<2, 3>> sig, eps_c, eps_trial, sig_trial;
     Eigen::VectorXd                      F; // f_int - f_ext at the last converged state
