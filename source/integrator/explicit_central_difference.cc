@@ -49,6 +49,15 @@ namespace fracas
                         "unstable (exit 3).");
       prm.declare_entry("Maximum steps", "100000000", Patterns::Integer(1),
                         "Refuse runs that would need more steps.");
+      // Dynamic relaxation (issue 5): mass damping plus mass scaling as a quasi-static solver,
+      // stopping once the out-of-balance force is small.
+      prm.declare_entry("Residual stop tolerance", "0", Patterns::Double(0.),
+                        "Dynamic relaxation: if > 0, stop (successfully) at the first history row "
+                        "at or after 'Residual stop time' where |f_ext - f_int - damping|_free "
+                        "<= tolerance * max(|reactions|, |f_ext|); 0: run to the End time.");
+      prm.declare_entry("Residual stop time", "0", Patterns::Double(0.),
+                        "Dynamic relaxation: the residual criterion is checked from this time (s) "
+                        "on, e.g. the end of the loading ramp.");
     }
 
     void parse_parameters(ParameterHandler &prm) override
@@ -61,6 +70,8 @@ namespace fracas
       beta          = prm.get_double("Stiffness damping");
       error_limit   = prm.get_double("Energy error limit");
       max_steps     = prm.get_integer("Maximum steps");
+      residual_stop      = prm.get_double("Residual stop tolerance");
+      residual_stop_time = prm.get_double("Residual stop time");
       require(safety > 0., base + "Safety factor", "must be positive");
     }
 
@@ -102,6 +113,7 @@ namespace fracas
                       error_limit = 0.5, critical = 0;
     bool              force = false;
     long              max_steps = 0;
+    double            residual_stop = 0, residual_stop_time = 0; // dynamic relaxation
     double            dt        = 0;
     unsigned long     n_steps   = 0;
     static constexpr unsigned long startup_steps = 10;
@@ -233,7 +245,37 @@ namespace fracas
           max_error = std::max(max_error, error);
         }
 
-        const bool last = (n == n_steps);
+        bool last = (n == n_steps);
+        // Dynamic relaxation stop: out-of-balance force on the free dofs (f_ext - f_int -
+        // damping at t_n) relative to the reactions and external forces.
+        double relax_residual = -1;
+        if (residual_stop > 0. && t >= residual_stop_time && n % output.history_interval == 0)
+          {
+            std::vector<bool> fixed(n_local, false);
+            for (const auto &c : constraints)
+              fixed[c.local] = true;
+            const double *fi = f_int.begin(), *fe = f_ext.begin(), *rr = r.begin(), *vo = v.begin();
+            double        sums[3] = {0, 0, 0};
+            for (unsigned int i = 0; i < n_local; ++i)
+              if (fixed[i])
+                sums[1] += rr[i] * rr[i];
+              else
+                {
+                  const double res = fe[i] - fi[i] - alpha * m[i] * vo[i];
+                  sums[0] += res * res;
+                  sums[2] += fe[i] * fe[i];
+                }
+            MPI_Allreduce(MPI_IN_PLACE, sums, 3, MPI_DOUBLE, MPI_SUM, comm);
+            relax_residual = std::sqrt(sums[0]) / std::max(std::sqrt(std::max(sums[1], sums[2])), 1e-300);
+            if (relax_residual <= residual_stop && !last)
+              {
+                last    = true;
+                n_steps = n;
+                summary.set("stopped_on_residual", true);
+                summary.set("relaxation_residual", relax_residual);
+                summary.set("relaxation_stop_time", t);
+              }
+          }
         if (error > error_limit)
           {
             char msg[320];

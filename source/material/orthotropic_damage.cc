@@ -131,6 +131,10 @@ namespace fracas
                       "4.16, consistent only while undamaged or with isotropic damage inside the "
                       "surface) or 'numerical consistent' (central differences of the whole update "
                       "from the committed state: 7 updates per point in 2D, 13 in 3D).");
+    prm.declare_entry("Residual stiffness", "0", Double(0., 0.5),
+                      "Fraction of the undamaged stiffness that a fully damaged direction keeps "
+                      "(damage capped at 1 - this value), so that an implicit tangent stays "
+                      "regular; dimensionless. 0: the seed's model (full loss of stiffness).");
     prm.declare_entry("Erosion threshold", "0.95", Double(0., 1.),
                       "A point has failed (element erosion) once the regularized effective strain "
                       "along a principal direction has reached this fraction of the failure strain "
@@ -233,6 +237,7 @@ namespace fracas
     // alone (unit tests) may run the nonlocal hook without a radius.
     nonlocal_radius = prm.get_double("Nonlocal radius");
     p.numerical_tangent = prm.get("Tangent") == "numerical consistent";
+    p.residual_stiffness = prm.get_double("Residual stiffness");
     p.erosion_threshold = prm.get_double("Erosion threshold");
     require(p.erosion_threshold > 0., path + "Erosion threshold", "must be positive");
   }

@@ -319,6 +319,10 @@ namespace fracas
               }
             w[d] = std::min(1., std::max(0., w[d]));
           }
+      // Residual stiffness (issue 5): a fully damaged direction keeps this fraction; 0: no cap.
+      if (prm.residual_stiffness > 0.)
+        for (int d = 0; d < 3; ++d)
+          w[d] = std::min(w[d], 1. - prm.residual_stiffness);
       state[failed_fraction] = failure_fraction;
       for (int d = 0; d < 3; ++d)
         state[damage_variable + d] = w[d];

@@ -11,6 +11,8 @@
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
 
 #include <fracas/core/json.h>
@@ -165,6 +167,25 @@ namespace fracas
     /** The staggered nonlocal operator, built at the end of setup() only when the material's
         nonlocal_request() asks for it (null otherwise). */
     std::unique_ptr<NonlocalPointField<dim>> nonlocal;
+
+    // ---- implicit (issue 5) ---------------------------------------------------------------
+    // Defined in source/fe/tangent_assembly.cc; used by the quasi-static Newton integrator.
+    /** Homogeneous constraints (the Newton increment) on every kinematically constrained dof,
+        owned and ghost, and the stiffness matrix's sparsity with them eliminated (collective). */
+    void setup_tangent(dealii::TrilinosWrappers::SparseMatrix &K);
+    /** The small-strain internal force f_int(u) of internal_force() (same element loop, same
+        hourglass forces, same point-state update from the committed state) and, if K is not
+        null, the tangent K = d f_int / d u from the material's tangent (MaterialInputs
+        need_tangent), assembled with implicit_constraints eliminated. Unlike internal_force()
+        it does NOT run the staggered nonlocal pre-pass: the integrator calls nonlocal->update()
+        once per load step (neighbours' converged values, eq. 4.44). Eroded cells carry no force;
+        they add eroded_stiffness * K_0 (undamaged elastic) to K only, so that nodes surrounded
+        by eroded cells keep a regular system without changing the residual. */
+    ForceTotals assemble_implicit(const VectorType &u_ghosted, const VectorType &u_old_ghosted,
+                                  VectorType &f, dealii::TrilinosWrappers::SparseMatrix *K,
+                                  double time, double time_step, double eroded_stiffness);
+    dealii::AffineConstraints<double> implicit_constraints;
+    // ---- end implicit (issue 5) -----------------------------------------------------------
 
     unsigned int n_cells_global() const { return triangulation.n_global_active_cells(); }
     unsigned int n_quadrature_points() const { return n_q; }

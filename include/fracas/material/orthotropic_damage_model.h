@@ -87,6 +87,10 @@ namespace fracas
       /** false: damaged secant stiffness; true: consistent tangent by central differences of
           the whole update (Box 4.1) from the committed state. */
       bool             numerical_tangent  = false;
+      /** Fraction of the undamaged stiffness a fully damaged direction keeps (issue 5): the damage
+          variables are capped at 1 - residual_stiffness, so that an implicit tangent stays
+          regular. 0 (the default) is the model of the seed. */
+      double           residual_stiffness = 0.;
     };
 
     class OrthotropicDamageModel

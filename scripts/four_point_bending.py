@@ -1,0 +1,161 @@
+#!/usr/bin/python3
+"""Four-point bending study (issue 5, seed §4.4.2): prm/four_point_bending.prm on the three meshes
+(coarse 2.5 mm, medium 1.25 mm, fine 0.625 mm) with Regularization = none, rescaling and staggered
+nonlocal, quasi-static Newton under displacement control.
+
+Writes results/four_point_bending.csv (mesh,method,peak_load_N,disp_at_peak_mm,dissipated_J,
+newton_iterations,wall_s), results/four_point_bending_curves.csv (every load step of every run),
+results/four_point_bending_<method>.png (load-displacement, the three meshes overlaid),
+results/four_point_bending_damage.png (damage contours) and results/four_point_bending.md.
+
+    /usr/bin/python3 scripts/four_point_bending.py [--fracas build/fracas] [--meshes coarse,medium,fine]
+        [--methods none,rescaling,staggered_nonlocal] [--end-displacement 1e-3] [--out output/fpb]
+"""
+import argparse
+import csv
+import json
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+B = 0.015  # thickness (m)
+P_BEAM = 6.5e6 * B * 0.015 ** 2 / 0.1  # first-cracking load of elastic beam theory, sigma0 b d^2 / L
+
+
+def run_case(fracas, mesh, method, end_disp, out, extra):
+    if os.path.exists(out):
+        shutil.rmtree(out)
+    sets = ["Scene/Four point bending/Mesh=" + mesh,
+            "Material model/Orthotropic damage/Regularization=" + method.replace("_", " "),
+            "Boundary conditions/Prescribed displacement=load: y = %g" % (-end_disp)] + extra
+    cmd = [fracas, os.path.join(ROOT, "prm", "four_point_bending.prm"), "--output-dir", out]
+    for s in sets:
+        cmd += ["--set", s]
+    t0 = time.time()
+    p = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+    wall = time.time() - t0
+    with open(os.path.join(out, "fracas.log"), "w") as f:
+        f.write(p.stdout + p.stderr)
+    return p.returncode, wall
+
+
+def read_history(out):
+    with open(os.path.join(out, "history.csv")) as f:
+        rows = list(csv.reader(f))
+    h = rows[0]
+    return {k: np.array([float(r[i]) for r in rows[1:]]) for i, k in enumerate(h)}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--fracas", default=os.path.join(ROOT, "build", "fracas"))
+    ap.add_argument("--meshes", default="coarse,medium,fine")
+    ap.add_argument("--methods", default="none,rescaling,staggered_nonlocal")
+    ap.add_argument("--end-displacement", type=float, default=1e-3)
+    ap.add_argument("--out", default=os.path.join(ROOT, "output", "four_point_bending_study"))
+    ap.add_argument("--results", default=os.path.join(ROOT, "results"))
+    ap.add_argument("--set", action="append", default=[], help="extra --set for every run")
+    a = ap.parse_args()
+    meshes, methods = a.meshes.split(","), a.methods.split(",")
+    os.makedirs(a.results, exist_ok=True)
+    table, curves = [], []
+    runs = {}
+    for method in methods:
+        for mesh in meshes:
+            out = os.path.join(a.out, "%s-%s" % (method, mesh))
+            print("running %s %s ..." % (method, mesh), flush=True)
+            rc, wall = run_case(a.fracas, mesh, method, a.end_displacement, out, a.set)
+            h = read_history(out) if os.path.exists(os.path.join(out, "history.csv")) else None
+            s = json.load(open(os.path.join(out, "summary.json"))) if os.path.exists(os.path.join(out, "summary.json")) else {}
+            if h is None or len(h["time"]) < 2:
+                print("  failed (rc %d), no history" % rc)
+                continue
+            d = -h["load_point_uy"] * 1e3  # mm
+            P = -h["reaction_load_y"] * B  # N
+            i = int(np.argmax(P))
+            diss = h["dissipated"][-1] * B
+            reached = d[-1]
+            nit = int(s.get("newton_iterations", np.sum(h["newton_iterations"])))
+            runs[(method, mesh)] = dict(d=d, P=P, rc=rc, out=out, s=s, reached=reached)
+            table.append(dict(mesh=mesh, method=method, peak_load_N=P[i], disp_at_peak_mm=d[i],
+                              dissipated_J=diss, newton_iterations=nit, wall_s=wall, rc=rc, reached_mm=reached,
+                              steps=int(s.get("steps", len(d) - 1)), cutbacks=int(s.get("cutbacks", 0)),
+                              lin=s.get("linear_iterations_per_solve", 0),
+                              crack=(s.get("metrics", {}).get("crack_zone_x_min"), s.get("metrics", {}).get("crack_zone_x_max")),
+                              wmax_x=s.get("metrics", {}).get("max_damage_x")))
+            for k in range(len(d)):
+                curves.append((mesh, method, d[k], P[k], h["dissipated"][k] * B, int(h["newton_iterations"][k])))
+            print("  rc %d, peak %.2f N at %.3f mm, dissipated %.4g J to %.3f mm, %d Newton iterations, %.1f s"
+                  % (rc, P[i], d[i], diss, reached, nit, wall), flush=True)
+
+    with open(os.path.join(a.results, "four_point_bending.csv"), "w") as f:
+        f.write("mesh,method,peak_load_N,disp_at_peak_mm,dissipated_J,newton_iterations,wall_s\n")
+        for r in table:
+            f.write("%s,%s,%.4f,%.5f,%.6g,%d,%.2f\n" % (r["mesh"], r["method"], r["peak_load_N"],
+                                                        r["disp_at_peak_mm"], r["dissipated_J"],
+                                                        r["newton_iterations"], r["wall_s"]))
+    with open(os.path.join(a.results, "four_point_bending_curves.csv"), "w") as f:
+        f.write("mesh,method,disp_mm,load_N,dissipated_J,newton_iterations\n")
+        for c in curves:
+            f.write("%s,%s,%.6f,%.5f,%.6g,%d\n" % c)
+
+    for method in methods:
+        plt.figure(figsize=(6, 4))
+        for mesh in meshes:
+            if (method, mesh) in runs:
+                r = runs[(method, mesh)]
+                plt.plot(r["d"], r["P"], label=mesh)
+        plt.axhline(P_BEAM, color="grey", ls=":", label="beam theory first cracking (219 N)")
+        plt.xlabel("load-point displacement (mm)")
+        plt.ylabel("total load P (N)")
+        plt.title("four-point bending, %s" % method.replace("_", " "))
+        plt.legend()
+        plt.grid(alpha=0.3)
+        plt.tight_layout()
+        plt.savefig(os.path.join(a.results, "four_point_bending_%s.png" % method), dpi=120)
+        plt.close()
+
+    # Damage contours of the finest mesh run of each method.
+    fig, axes = plt.subplots(len(methods), 1, figsize=(8, 1.6 * len(methods) + 0.6), squeeze=False)
+    for k, method in enumerate(methods):
+        ax = axes[k][0]
+        mesh = [m for m in meshes if (method, m) in runs]
+        if not mesh:
+            continue
+        mesh = mesh[-1]
+        f = os.path.join(runs[(method, mesh)]["out"], "damage_cells.csv")
+        if not os.path.exists(f):
+            continue
+        data = np.loadtxt(f, delimiter=",", skiprows=1, ndmin=2)
+        x, y, w = data[:, 0] * 1e3, data[:, 1] * 1e3, data[:, 2]
+        sc = ax.tricontourf(x, y, w, levels=np.linspace(0, 1, 11), cmap="inferno_r")
+        for xl in (38.333, 71.667):
+            ax.axvline(xl, color="c", lw=0.8)
+        for xs in (5, 105):
+            ax.axvline(xs, color="g", lw=0.8)
+        ax.set_aspect("equal")
+        ax.set_title("%s, %s mesh: largest damage variable at %.2f mm (cyan: loading points, green: supports)"
+                     % (method.replace("_", " "), mesh, a.end_displacement * 1e3), fontsize=8)
+        fig.colorbar(sc, ax=ax, fraction=0.02)
+    axes[-1][0].set_xlabel("x (mm)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(a.results, "four_point_bending_damage.png"), dpi=120)
+    plt.close(fig)
+
+    json.dump(table, open(os.path.join(a.out, "table.json"), "w"), indent=1, default=str)
+    print("wrote results/four_point_bending.csv and PNGs; table:")
+    for r in table:
+        print(r)
+
+
+if __name__ == "__main__":
+    main()

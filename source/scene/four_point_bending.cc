@@ -1,0 +1,212 @@
+// Scene "four point bending": the beam of seed §4.4.2 with the assumed geometry of
+// /work/shared/reference/four_point_bending.md. A 2D (plane stress) rectangle of length
+// "Length" and depth "Depth"; rollers under the bottom face at the supports x_s = (Length -
+// Support span)/2 and Length - x_s, loading points on the top face at the third points of the
+// span. Supports and loads act on short flat patches ("Plate width", a rigid plate: every node
+// of the patch gets the same vertical displacement), which avoids the singular stress of a point
+// load. The mesh is structured with breakpoints at every patch edge, so that the patches and
+// the third points are resolved exactly on every mesh: the spacing is the nearest to "Element
+// size" that fits each interval (cells are close to, not exactly, square).
+//
+// Boundaries: left 0, right 1, bottom 2, top 3 (outside the patches), load 4 (both loading
+// plates), support_left 5, support_right 6. A typical .prm: support_left fixed in x and y,
+// support_right fixed in y, load prescribed y displacement (downwards): statically determinate.
+// Probes: load_point (left loading point), midspan_bottom.
+//
+// postprocess(): forces in the history are per unit thickness (plane stress); the metrics give
+// the crack zone: the x extent of the cells whose largest damage variable exceeds 0.5 and the
+// position of the most damaged cell; damage_cells.csv (x, y, damage) for contour plots.
+#include <deal.II/base/utilities.h>
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/tria.h>
+
+#include <fracas/core/input_error.h>
+#include <fracas/fe/solid_problem.h>
+#include <fracas/scene/mesh_scene.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+namespace fracas
+{
+  using namespace dealii;
+
+  template <int dim>
+  class FourPointBending : public MeshScene<dim>
+  {
+  public:
+    static void declare_parameters(ParameterHandler &prm)
+    {
+      prm.declare_entry("Length", "0.11", Patterns::Double(0.), "Beam length (m).");
+      prm.declare_entry("Depth", "0.015", Patterns::Double(0.), "Beam depth d (m).");
+      prm.declare_entry("Thickness", "0.015", Patterns::Double(0.),
+                        "Out-of-plane width b (m); used only to convert the per-unit-thickness "
+                        "forces and energies of the 2D run (metrics).");
+      prm.declare_entry("Support span", "0.1", Patterns::Double(0.),
+                        "Distance L between the supports (m), centred on the beam.");
+      prm.declare_entry("Load span", "0.0333333333333333", Patterns::Double(0.),
+                        "Distance between the two loading points (m), centred (L/3: third points).");
+      prm.declare_entry("Plate width", "0.0025", Patterns::Double(0.),
+                        "Width of the support and loading patches (m).");
+      prm.declare_entry("Mesh", "coarse", Patterns::Selection("coarse|medium|fine|custom"),
+                        "Element size: coarse 2.5 mm, medium 1.25 mm, fine 0.625 mm, custom: "
+                        "'Element size'.");
+      prm.declare_entry("Element size", "0.0025", Patterns::Double(0.),
+                        "Target element edge (m) with Mesh = custom.");
+    }
+    void parse_parameters(ParameterHandler &prm) override
+    {
+      const std::string sec = "Scene/Four point bending/";
+      length    = prm.get_double("Length");
+      depth     = prm.get_double("Depth");
+      thickness = prm.get_double("Thickness");
+      span      = prm.get_double("Support span");
+      load_span = prm.get_double("Load span");
+      plate     = prm.get_double("Plate width");
+      const std::string mesh = prm.get("Mesh");
+      h = mesh == "coarse" ? 2.5e-3 : mesh == "medium" ? 1.25e-3 : mesh == "fine" ? 0.625e-3 :
+                                                                 prm.get_double("Element size");
+      require(dim == 2, "Dimension", "four point bending is a 2D scene (set Dimension = 2)");
+      require(length > 0 && depth > 0 && thickness > 0, sec + "Length", "dimensions must be positive");
+      require(span < length, sec + "Support span", "must be shorter than the beam");
+      require(load_span < span, sec + "Load span", "must be shorter than the support span");
+      require(plate > 0 && plate < 0.5 * (span - load_span) && 0.5 * (length - span) >= 0.5 * plate,
+              sec + "Plate width", "the patches must fit between the supports and loads and on the beam");
+      require(h > 0 && h <= depth, sec + "Element size", "must be positive and at most the depth");
+    }
+    double x_support() const { return 0.5 * (length - span); }
+    double x_load() const { return 0.5 * (length - load_span); }
+
+    void create_mesh(parallel::distributed::Triangulation<dim> &tria) const override
+    {
+      // Breakpoints: beam ends and the edges of the four patches.
+      std::vector<double> x = {0., length};
+      for (const double c : {x_support(), x_load(), length - x_load(), length - x_support()})
+        {
+          x.push_back(c - 0.5 * plate);
+          x.push_back(c + 0.5 * plate);
+        }
+      std::sort(x.begin(), x.end());
+      x.erase(std::unique(x.begin(), x.end(),
+                          [](double a, double b) { return std::abs(a - b) < 1e-12; }),
+              x.end());
+      std::vector<std::vector<double>> steps(dim);
+      for (unsigned int k = 0; k + 1 < x.size(); ++k)
+        {
+          const double       len = x[k + 1] - x[k];
+          const unsigned int n   = std::max(1, static_cast<int>(std::lround(len / h)));
+          for (unsigned int i = 0; i < n; ++i)
+            steps[0].push_back(len / n);
+        }
+      const unsigned int ny = std::max(1, static_cast<int>(std::lround(depth / h)));
+      steps[1].assign(ny, depth / ny);
+      Triangulation<dim> serial;
+      Point<dim>         p0, p1;
+      p1[0] = length;
+      p1[1] = depth;
+      GridGenerator::subdivided_hyper_rectangle(serial, steps, p0, p1, true);
+      const double tol = 1e-9 * length;
+      const auto   in_patch = [&](const double xc, const double c) {
+        return std::abs(xc - c) < 0.5 * plate - tol;
+      };
+      for (auto &cell : serial.active_cell_iterators())
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary())
+            {
+              const auto   face = cell->face(f);
+              const double xc   = face->center()[0];
+              if (face->boundary_id() == 3 && (in_patch(xc, x_load()) || in_patch(xc, length - x_load())))
+                face->set_boundary_id(4);
+              else if (face->boundary_id() == 2 && in_patch(xc, x_support()))
+                face->set_boundary_id(5);
+              else if (face->boundary_id() == 2 && in_patch(xc, length - x_support()))
+                face->set_boundary_id(6);
+            }
+      tria.copy_triangulation(serial);
+    }
+    std::map<std::string, types::boundary_id> boundary_names() const override
+    {
+      return {{"left", 0}, {"right", 1}, {"bottom", 2}, {"top", 3},
+              {"load", 4}, {"support_left", 5}, {"support_right", 6}};
+    }
+    std::vector<Probe<dim>> probes() const override
+    {
+      Probe<dim> a, b;
+      a.name        = "load_point";
+      a.location[0] = x_load();
+      a.location[1] = depth;
+      b.name        = "midspan_bottom";
+      b.location[0] = 0.5 * length;
+      return {a, b};
+    }
+    void postprocess(const SolidProblem<dim> &P, Json &metrics) const override
+    {
+      // Largest damage variable of each cell (the state variables "damage I/II/III" of the
+      // orthotropic damage model).
+      const auto                names = P.material->state_variable_names();
+      std::vector<unsigned int> damage_index;
+      for (unsigned int s = 0; s < names.size(); ++s)
+        if (names[s].rfind("damage ", 0) == 0 && names[s].find("surface") == std::string::npos)
+          damage_index.push_back(s);
+      std::vector<double> local; // x, y, damage per cell
+      P.for_each_cell([&](const Point<dim> &c, double, bool eroded,
+                          const std::vector<QuadraturePointState<dim> *> &pts) {
+        double w = eroded ? 1. : 0.;
+        for (const auto *p : pts)
+          for (const unsigned int s : damage_index)
+            w = std::max(w, p->state[s]);
+        local.push_back(c[0]);
+        local.push_back(c[1]);
+        local.push_back(w);
+      });
+      const auto all = Utilities::MPI::all_gather(P.comm, local);
+      double     x_min = 1e300, x_max = -1e300, w_max = -1, x_at_max = 0, y_at_max = 0;
+      unsigned long n_damaged = 0;
+      std::ofstream out;
+      if (Utilities::MPI::this_mpi_process(P.comm) == 0)
+        {
+          out.open(P.output_directory + "/damage_cells.csv");
+          out << "x,y,damage\n";
+        }
+      for (const auto &v : all)
+        for (std::size_t i = 0; i + 2 < v.size(); i += 3)
+          {
+            if (out.is_open())
+              out << v[i] << ',' << v[i + 1] << ',' << v[i + 2] << '\n';
+            if (v[i + 2] > 0.5)
+              {
+                ++n_damaged;
+                x_min = std::min(x_min, v[i]);
+                x_max = std::max(x_max, v[i]);
+              }
+            if (v[i + 2] > w_max)
+              {
+                w_max    = v[i + 2];
+                x_at_max = v[i];
+                y_at_max = v[i + 1];
+              }
+          }
+      metrics.set("thickness", thickness);
+      metrics.set("element_size_target", h);
+      metrics.set("x_support", x_support());
+      metrics.set("x_load_left", x_load());
+      metrics.set("x_load_right", length - x_load());
+      metrics.set("damaged_cells_over_half", n_damaged);
+      metrics.set("crack_zone_x_min", n_damaged ? x_min : 0.);
+      metrics.set("crack_zone_x_max", n_damaged ? x_max : 0.);
+      metrics.set("max_damage", w_max);
+      metrics.set("max_damage_x", x_at_max);
+      metrics.set("max_damage_y", y_at_max);
+    }
+
+  private:
+    double length = 0.11, depth = 0.015, thickness = 0.015, span = 0.1, load_span = 0.1 / 3,
+           plate = 2.5e-3, h = 2.5e-3;
+  };
+} // namespace fracas
+
+FRACAS_REGISTER_MESH_SCENE(fracas::FourPointBending, "four point bending",
+                           "Four-point bending beam of seed §4.4.2 (assumed geometry of the "
+                           "reference file): rollers at the supports, rigid loading plates at "
+                           "the third points, three meshes by a parameter.")

@@ -1,0 +1,4 @@
+# Four-point bending (issue 5): coarse-mesh regression against reference values, and the two
+# robustness checks (too large an element for the rescaled law; a run to full damage).
+fracas_add_script_test(regression_four_point_bending ${CMAKE_CURRENT_SOURCE_DIR}/coarse.py "regression;fast")
+fracas_add_script_test(input_four_point_bending_robustness ${CMAKE_CURRENT_SOURCE_DIR}/robustness.py "input;fast")

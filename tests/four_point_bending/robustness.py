@@ -1,0 +1,43 @@
+"""Robustness of the four-point bending run at the extremes (issue 5):
+1. an element much larger than the rescaled law admits (coarse 2.5 mm mesh, h_ref = 0.1 mm, so
+   h_max = h_ref (1 + E/|E_t|max) = 2.08 mm) is refused: exit 2 and a message naming the
+   parameter and the admissible size;
+2. a run driven far past the failure of the midspan cross-section (4 mm, with Residual stiffness
+   1e-4 and erosion at full damage) ends cleanly: exit 0 (converged with the residual stiffness)
+   or exit 3 with a clear message, and no NaN anywhere in history.csv."""
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from fracas_test import *  # noqa: E402,F401
+
+prm = prm_path("prm", "four_point_bending.prm")
+rc, so, se, out = run(prm, ["Material model/Orthotropic damage/Reference element size=1e-4", "Output/VTU frames=0"],
+                      out=os.path.join(SCRATCH, "too_large"))
+msg = so + se
+check(rc == 2, "too large an element: exit 2 (got %d)" % rc)
+check("Reference element size" in msg and "too large" in msg and "admissible" in msg,
+      "the message names the parameter and the admissible size: %s" % msg.strip().splitlines()[-1][:300] if msg.strip() else "no message")
+
+rc, so, se, out = run(prm, ["Boundary conditions/Prescribed displacement=load: y = -4e-3", "Output/VTU frames=1",
+                            "Time integrator/Quasi-static newton/Maximum step=0.01"],
+                      out=os.path.join(SCRATCH, "full_damage"))
+check(rc in (0, 3), "full damage: exit 0 or 3 (got %d) %s" % (rc, se[-300:]))
+if rc == 3:
+    check("minimum step" in (so + se), "exit 3 says why (minimum step)")
+if os.path.exists(os.path.join(out, "history.csv")):
+    h, c = history(out)
+    finite = all(math.isfinite(x) for col in c.values() for x in col)
+    check(finite, "history.csv has no NaN/inf (%d rows)" % len(c["time"]))
+    s = summary(out)
+    P = [-x * 0.015 for x in c["reaction_load_y"]]
+    print("full damage: rc %d, reached %.3f mm, final load %.2f N (peak %.2f N), max damage %.4f at x = %.1f mm"
+          % (rc, -c["load_point_uy"][-1] * 1e3, P[-1], max(P), s.get("metrics", {}).get("max_damage", -1),
+             s.get("metrics", {}).get("max_damage_x", 0) * 1e3))
+    if rc == 0:
+        check(P[-1] < 0.2 * max(P), "the cross-section has failed: final load below 20 %% of the peak")
+        check(s["metrics"]["max_damage"] > 0.99, "fully damaged points exist (max damage %.4f)" % s["metrics"]["max_damage"])
+else:
+    check(False, "history.csv written")
+finish()
