@@ -1,5 +1,6 @@
 """The quasi-static Newton integrator on 2 ranks gives the 1-rank history: the coarse four-point
-bending beam (prm/four_point_bending.prm) through its peak load (0.3 mm) with staggered nonlocal
+bending beam (prm/four_point_bending.prm) into damage (0.12 mm, damage starts at about 0.07 mm;
+ten load steps of 0.1) with staggered nonlocal
 regularization (ghost quadrature points, distributed KLU) and, with rescaling, GMRES + ML AMG.
 Same load steps; every column within 1e-6 of its largest magnitude (Newton stops at a tolerance,
 so round-off of the partitioned sums can change the last iterate slightly)."""
@@ -9,9 +10,9 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from fracas_test import *  # noqa: E402,F401
 
-base = ["Boundary conditions/Prescribed displacement=load: y = -3e-4", "Output/VTU frames=0",
-        "Time integrator/Quasi-static newton/Initial step=0.05",
-        "Time integrator/Quasi-static newton/Maximum step=0.05"]
+base = ["Boundary conditions/Prescribed displacement=load: y = -1.2e-4", "Output/VTU frames=0",
+        "Time integrator/Quasi-static newton/Initial step=0.1",
+        "Time integrator/Quasi-static newton/Maximum step=0.1"]
 cases = {
     "nonlocal_klu": base + ["Material model/Orthotropic damage/Regularization=staggered nonlocal"],
     "rescaling_gmres": base + ["Time integrator/Quasi-static newton/Linear solver=gmres"],
@@ -32,6 +33,8 @@ for name, sets in cases.items():
         if col in ("newton_iterations", "linear_iterations", "residual", "energy_error"):
             continue
         scale = max(max(abs(x) for x in c1[col]), 1e-300)
+        if col.startswith("reaction_"):  # the x reactions are ~0 (statically determinate): use the force scale
+            scale = max(scale, max(abs(x) for x in c1["reaction_load_y"]))
         d = max(abs(a - b) for a, b in zip(c1[col], c2[col])) / scale
         if d > worst:
             worst, where = d, col

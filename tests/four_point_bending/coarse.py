@@ -1,0 +1,46 @@
+"""Four-point bending regression on the coarse mesh (prm/four_point_bending.prm, rescaling,
+quasi-static Newton, loading plates down by 0.5 mm): peak load, displacement at the peak and
+dissipated energy against reference values of a committed run, the crack zone between the loading
+points and the energy balance W_ext = stored + dissipated."""
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from fracas_test import *  # noqa: E402,F401
+
+B = 0.015
+# Reference: this test's own run (1 rank, prm as committed): 118 load steps, 937 Newton iterations.
+REF = {"peak_load_N": 417.367, "disp_at_peak_mm": 0.1791, "dissipated_J": 0.0801258}
+rc, so, se, out = run(prm_path("prm", "four_point_bending.prm"),
+                      ["Boundary conditions/Prescribed displacement=load: y = -5e-4", "Output/VTU frames=0"],
+                      out=os.path.join(SCRATCH, "coarse"))
+check(rc == 0, "coarse rescaling runs (rc=%d) %s" % (rc, se[-300:]))
+if rc == 0:
+    s = summary(out)
+    h, c = history(out)
+    d = [-x * 1e3 for x in c["load_point_uy"]]
+    P = [-x * B for x in c["reaction_load_y"]]
+    i = max(range(len(P)), key=lambda k: P[k])
+    diss = s["energy"]["dissipated"] * B
+    print("peak %.3f N at %.4f mm, dissipated %.6g J, %d Newton iterations in %d steps"
+          % (P[i], d[i], diss, s["newton_iterations"], s["steps"]))
+    check(abs(P[i] / REF["peak_load_N"] - 1) < 0.01, "peak load %.3f N vs reference %.2f N (1 %%)" % (P[i], REF["peak_load_N"]))
+    check(abs(d[i] - REF["disp_at_peak_mm"]) < 0.01, "displacement at peak %.4f mm vs %.3f mm (0.01 mm)" % (d[i], REF["disp_at_peak_mm"]))
+    check(abs(diss / REF["dissipated_J"] - 1) < 0.02, "dissipated %.5g J vs reference %.5g J (2 %%)" % (diss, REF["dissipated_J"]))
+    m = s["metrics"]
+    check(m["x_load_left"] - 2.5e-3 <= m["max_damage_x"] <= m["x_load_right"] + 2.5e-3,
+          "most damaged cell between the loading points (x = %.1f mm)" % (m["max_damage_x"] * 1e3))
+    # Cracks: columns of cells (same x) with damage > 0.5 over at least half the depth (the
+    # bearing damage under the supports is one cell deep and is not a crack).
+    cols = {}
+    with open(os.path.join(out, "damage_cells.csv")) as f:
+        next(f)
+        for line in f:
+            x, y, w = map(float, line.split(","))
+            cols.setdefault(round(x, 7), []).append(w)
+    cracks = [x for x, ws in cols.items() if sum(1 for w in ws if w > 0.5) >= 0.5 * len(ws)]
+    print("crack columns at x =", ", ".join("%.2f mm" % (x * 1e3) for x in sorted(cracks)))
+    check(len(cracks) > 0 and all(m["x_load_left"] - 1e-6 <= x <= m["x_load_right"] + 1e-6 for x in cracks),
+          "every crack column lies in the constant-moment zone between the loading points, plates included")
+    check(s["energy_balance_error_max"] < 1e-3, "energy balance %.2e" % s["energy_balance_error_max"])
+finish()
