@@ -64,6 +64,7 @@ def main():
     ap.add_argument("--out", default=os.path.join(ROOT, "output", "four_point_bending_study"))
     ap.add_argument("--results", default=os.path.join(ROOT, "results"))
     ap.add_argument("--set", action="append", default=[], help="extra --set for every run")
+    ap.add_argument("--plot-only", action="store_true", help="reuse the outputs under --out")
     a = ap.parse_args()
     meshes, methods = a.meshes.split(","), a.methods.split(",")
     os.makedirs(a.results, exist_ok=True)
@@ -73,7 +74,11 @@ def main():
         for mesh in meshes:
             out = os.path.join(a.out, "%s-%s" % (method, mesh))
             print("running %s %s ..." % (method, mesh), flush=True)
-            rc, wall = run_case(a.fracas, mesh, method, a.end_displacement, out, a.set)
+            if a.plot_only:
+                prev = {(r[0], r[1]): r for r in csv.reader(open(os.path.join(a.results, "four_point_bending.csv")))}
+                rc, wall = (0 if os.path.exists(os.path.join(out, "damage_cells.csv")) else 3), float(prev[(mesh, method)][6])
+            else:
+                rc, wall = run_case(a.fracas, mesh, method, a.end_displacement, out, a.set)
             h = read_history(out) if os.path.exists(os.path.join(out, "history.csv")) else None
             s = json.load(open(os.path.join(out, "summary.json"))) if os.path.exists(os.path.join(out, "summary.json")) else {}
             if h is None or len(h["time"]) < 2:
@@ -128,13 +133,14 @@ def main():
     fig, axes = plt.subplots(len(methods), 1, figsize=(8, 1.6 * len(methods) + 0.6), squeeze=False)
     for k, method in enumerate(methods):
         ax = axes[k][0]
-        mesh = [m for m in meshes if (method, m) in runs]
+        # The finest mesh whose run completed (postprocess writes damage_cells.csv only then).
+        mesh = [m for m in meshes if (method, m) in runs and
+                os.path.exists(os.path.join(runs[(method, m)]["out"], "damage_cells.csv"))]
         if not mesh:
+            ax.set_title("%s: no completed run" % method.replace("_", " "), fontsize=8)
             continue
         mesh = mesh[-1]
         f = os.path.join(runs[(method, mesh)]["out"], "damage_cells.csv")
-        if not os.path.exists(f):
-            continue
         data = np.loadtxt(f, delimiter=",", skiprows=1, ndmin=2)
         x, y, w = data[:, 0] * 1e3, data[:, 1] * 1e3, data[:, 2]
         sc = ax.tricontourf(x, y, w, levels=np.linspace(0, 1, 11), cmap="inferno_r")
@@ -144,7 +150,7 @@ def main():
             ax.axvline(xs, color="g", lw=0.8)
         ax.set_aspect("equal")
         ax.set_title("%s, %s mesh: largest damage variable at %.2f mm (cyan: loading points, green: supports)"
-                     % (method.replace("_", " "), mesh, a.end_displacement * 1e3), fontsize=8)
+                     % (method.replace("_", " "), mesh, runs[(method, mesh)]["reached"]), fontsize=8)
         fig.colorbar(sc, ax=ax, fraction=0.02)
     axes[-1][0].set_xlabel("x (mm)")
     fig.tight_layout()
