@@ -132,7 +132,15 @@ namespace fracas
       if (end_time == 0.)
         end_time = scene.default_end_time();
       require(end_time > 0., base + "End time", "must be positive (this scene has no default)");
-      (void)P;
+      // The residual and tangent here are assembled with small-strain kinematics only; the
+      // corotational path (current-configuration force, geometric stiffness of
+      // include/fracas/fe/geometric_stiffness.h) is not wired into this integrator yet, and a
+      // Newton run on it would converge to a wrong equilibrium. Refuse it instead.
+      if (P.material->finite_strain())
+        throw InputError("Finite elements/Kinematics",
+                         "the quasi-static newton integrator does not support finite-strain "
+                         "(corotational) materials yet; use 'explicit central difference' with "
+                         "mass damping (dynamic relaxation) for static finite-strain problems");
     }
 
     void run(SolidProblem<dim> &P, const MeshScene<dim> &scene, const OutputOptions &output,
