@@ -112,41 +112,14 @@ namespace fracas
             uo[i] = u_old(c.dofs[i]);
           }
         in.element_size = c.element_size;
-        for (unsigned int q = 0; q < n_q; ++q)
-          {
-            // Small strain, exactly as internal_force().
-            SymmetricTensor<2, dim> eps, eps_old;
-            const double           *g = &c.grad[q * n_v * dim];
-            for (unsigned int i = 0; i < nd; ++i)
-              {
-                const unsigned int v = dof_vertex[i], a = dof_component[i];
-                for (unsigned int b = 0; b < dim; ++b)
-                  {
-                    const double w = (a == b) ? 1. : 0.5;
-                    eps[a][b] += w * ul[i] * g[v * dim + b];
-                    eps_old[a][b] += w * uo[i] * g[v * dim + b];
-                  }
-              }
-            in.strain[q]           = eps;
-            in.strain_increment[q] = eps - eps_old;
-            in.position[q]         = c.center;
-            QuadraturePointState<dim> *p = c.points[q];
-            in.committed[q] = make_array_view(std::as_const(p->committed));
-            in.state[q]     = make_array_view(p->state);
-          }
+        small_strain_inputs(c, ul, uo, in); // small strain, exactly as internal_force()
         material->evaluate(in, out);
         std::fill(fl.begin(), fl.end(), 0.);
         if (K)
           ke = 0.;
         for (unsigned int q = 0; q < n_q; ++q)
           {
-            QuadraturePointState<dim> *p = c.points[q];
-            p->stress                    = out.stress[q];
-            p->strain                    = in.strain[q];
-            p->stored_energy             = out.stored_energy_density[q];
-            p->dissipated_energy         = out.dissipated_energy_density[q];
-            totals.stored_energy += out.stored_energy_density[q] * c.JxW[q];
-            totals.dissipated_energy += out.dissipated_energy_density[q] * c.JxW[q];
+            store_point_results(c, q, in, out, totals);
             const double *g = &c.grad[q * n_v * dim];
             for (unsigned int i = 0; i < nd; ++i)
               {
@@ -166,18 +139,7 @@ namespace fracas
         totals.qp_updates += n_q;
         if (one_point)
           {
-            const unsigned int nm = c.gamma.size() / n_v;
-            for (unsigned int al = 0; al < nm; ++al)
-              {
-                double qa[3] = {0, 0, 0};
-                for (unsigned int i = 0; i < nd; ++i)
-                  qa[dof_component[i]] += ul[i] * c.gamma[al * n_v + dof_vertex[i]];
-                for (unsigned int i = 0; i < nd; ++i)
-                  fl[i] += c.hourglass_stiffness * qa[dof_component[i]] *
-                           c.gamma[al * n_v + dof_vertex[i]];
-                for (unsigned int d = 0; d < dim; ++d)
-                  totals.hourglass_energy += 0.5 * c.hourglass_stiffness * qa[d] * qa[d];
-              }
+            add_hourglass_force(c, ul, fl, totals);
             if (K)
               add_hourglass_stiffness(c, 1.);
           }

@@ -235,6 +235,18 @@ namespace fracas
     ForceTotals internal_force_finite_strain(const VectorType &u_ghosted,
                                              const VectorType &u_old_ghosted, VectorType &f,
                                              double time, double time_step);
+    // Pieces of the cell loop shared by internal_force(), internal_force_finite_strain() and
+    // assemble_implicit(), so that the three paths cannot drift apart.
+    /** Small strain sym(grad u) at n+1, its increment from n, position and state views of
+        every point of c, from the cell's nodal displacements ul (n+1) and uo (n). */
+    void small_strain_inputs(const CellCache &c, const std::vector<double> &ul,
+                             const std::vector<double> &uo, MaterialInputs<dim> &in) const;
+    /** Store point q's stress, strain and energies and add its energies to t. */
+    void store_point_results(const CellCache &c, unsigned int q, const MaterialInputs<dim> &in,
+                             const MaterialOutputs<dim> &out, ForceTotals &t) const;
+    /** One-point cells: Flanagan-Belytschko hourglass forces into fl, energy into t. */
+    void add_hourglass_force(const CellCache &c, const std::vector<double> &ul,
+                             std::vector<double> &fl, ForceTotals &t) const;
     void setup_cells();
     void setup_constraints();
     void setup_traction();
