@@ -9,7 +9,13 @@ results/four_point_bending_<method>.png (load-displacement, the three meshes ove
 results/four_point_bending_damage.png (damage contours) and results/four_point_bending.md.
 
     /usr/bin/python3 scripts/four_point_bending.py [--fracas build/fracas] [--meshes coarse,medium,fine]
-        [--methods none,rescaling,staggered_nonlocal] [--end-displacement 1e-3] [--out output/fpb]
+        [--methods none,rescaling,staggered_nonlocal] [--end-displacement 5e-4] [--step-mm 0.00125]
+        [--out output/fpb] [--set "Section/Param=value" ...]
+
+The load step is --step-mm (absolute, the same on every mesh and end displacement); the stress
+integration is the prm's (impl-ex) unless a --set changes it. The spreads across the meshes
+(peak load and dissipated energy, (max - min) / mean per method, over the runs that reached the
+end displacement) are printed and written to <out>/spreads.json.
 """
 import argparse
 import csv
@@ -31,12 +37,16 @@ B = 0.015  # thickness (m)
 P_BEAM = 6.5e6 * B * 0.015 ** 2 / 0.1  # first-cracking load of elastic beam theory, sigma0 b d^2 / L
 
 
-def run_case(fracas, mesh, method, end_disp, out, extra):
+def run_case(fracas, mesh, method, end_disp, step_mm, out, extra):
     if os.path.exists(out):
         shutil.rmtree(out)
+    frac = "%.10g" % (step_mm * 1e-3 / end_disp)
     sets = ["Scene/Four point bending/Mesh=" + mesh,
             "Material model/Orthotropic damage/Regularization=" + method.replace("_", " "),
-            "Boundary conditions/Prescribed displacement=load: y = %g" % (-end_disp)] + extra
+            "Boundary conditions/Prescribed displacement=load: y = %g" % (-end_disp),
+            "Time integrator/Quasi-static newton/Initial step=" + frac,
+            "Time integrator/Quasi-static newton/Maximum step=" + frac,
+            "Time integrator/Quasi-static newton/Minimum step=" + "%.10g" % min(1e-4, float(frac))] + extra
     cmd = [fracas, os.path.join(ROOT, "prm", "four_point_bending.prm"), "--output-dir", out]
     for s in sets:
         cmd += ["--set", s]
@@ -60,7 +70,8 @@ def main():
     ap.add_argument("--fracas", default=os.path.join(ROOT, "build", "fracas"))
     ap.add_argument("--meshes", default="coarse,medium,fine")
     ap.add_argument("--methods", default="none,rescaling,staggered_nonlocal")
-    ap.add_argument("--end-displacement", type=float, default=1e-3)
+    ap.add_argument("--end-displacement", type=float, default=5e-4, help="m")
+    ap.add_argument("--step-mm", type=float, default=0.00125, help="load step (mm)")
     ap.add_argument("--out", default=os.path.join(ROOT, "output", "four_point_bending_study"))
     ap.add_argument("--results", default=os.path.join(ROOT, "results"))
     ap.add_argument("--set", action="append", default=[], help="extra --set for every run")
@@ -78,7 +89,7 @@ def main():
                 prev = {(r[0], r[1]): r for r in csv.reader(open(os.path.join(a.results, "four_point_bending.csv")))}
                 rc, wall = (0 if os.path.exists(os.path.join(out, "damage_cells.csv")) else 3), float(prev[(mesh, method)][6])
             else:
-                rc, wall = run_case(a.fracas, mesh, method, a.end_displacement, out, a.set)
+                rc, wall = run_case(a.fracas, mesh, method, a.end_displacement, a.step_mm, out, a.set)
             h = read_history(out) if os.path.exists(os.path.join(out, "history.csv")) else None
             s = json.load(open(os.path.join(out, "summary.json"))) if os.path.exists(os.path.join(out, "summary.json")) else {}
             if h is None or len(h["time"]) < 2:
@@ -158,6 +169,20 @@ def main():
     plt.close(fig)
 
     json.dump(table, open(os.path.join(a.out, "table.json"), "w"), indent=1, default=str)
+    spreads = {}
+    for method in methods:
+        done = [r for r in table if r["method"] == method and r["rc"] == 0]
+        if len(done) < 2:
+            continue
+        pk = [r["peak_load_N"] for r in done]
+        ds = [r["dissipated_J"] for r in done]
+        spreads[method] = dict(meshes=[r["mesh"] for r in done],
+                               peak_spread=(max(pk) - min(pk)) / np.mean(pk),
+                               dissipation_spread=(max(ds) - min(ds)) / np.mean(ds))
+        print("%s over %s: peak spread %.2f %%, dissipation spread %.2f %%"
+              % (method, ",".join(spreads[method]["meshes"]), 100 * spreads[method]["peak_spread"],
+                 100 * spreads[method]["dissipation_spread"]))
+    json.dump(spreads, open(os.path.join(a.out, "spreads.json"), "w"), indent=1)
     print("wrote results/four_point_bending.csv and PNGs; table:")
     for r in table:
         print(r)

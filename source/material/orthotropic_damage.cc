@@ -145,6 +145,16 @@ namespace fracas
                       "4.16, consistent only while undamaged or with isotropic damage inside the "
                       "surface) or 'numerical consistent' (central differences of the whole update "
                       "from the committed state: 7 updates per point in 2D, 13 in 3D).");
+    prm.declare_entry("Stress integration", "implicit", Selection("implicit|impl-ex"),
+                      "'implicit': Box 4.1 at the current strain (the seed's algorithm). 'impl-ex' "
+                      "(Oliver, Huespe & Cante 2008; for implicit solvers on softening branches): "
+                      "the stress of a step uses the damage variables extrapolated linearly in "
+                      "the pseudo time from the last two converged steps (in the damage frame of "
+                      "the last one), so each load step is a linear problem whose exact tangent is "
+                      "the secant stiffness at the extrapolated damage ('Tangent' is then "
+                      "ignored); the implicit update is still done and committed after "
+                      "convergence. Its error is first order in the step size: choose the load "
+                      "steps small (7 more state variables).");
     prm.declare_entry("Residual stiffness", "0", Double(0., 0.5),
                       "Fraction of the undamaged stiffness that a fully damaged direction keeps "
                       "(damage capped at 1 - this value), so that an implicit tangent stays "
@@ -265,6 +275,7 @@ namespace fracas
     nonlocal_radius = prm.get_double("Nonlocal radius");
     p.numerical_tangent = prm.get("Tangent") == "numerical consistent";
     p.residual_stiffness = prm.get_double("Residual stiffness");
+    p.implex             = prm.get("Stress integration") == "impl-ex";
     p.erosion_threshold = prm.get_double("Erosion threshold");
     require(p.erosion_threshold > 0., path + "Erosion threshold", "must be positive");
   }
@@ -295,19 +306,20 @@ namespace fracas
   template <int dim>
   unsigned int OrthotropicDamage<dim>::n_state_variables() const
   {
-    return damage::OrthotropicDamageModel::n_state;
+    return parameters.implex ? damage::OrthotropicDamageModel::n_state_implex :
+                               damage::OrthotropicDamageModel::n_state;
   }
 
   template <int dim>
   std::vector<std::string> OrthotropicDamage<dim>::state_variable_names() const
   {
-    return damage::OrthotropicDamageModel::state_names();
+    return engine ? engine->state_names_of_model() : damage::OrthotropicDamageModel::state_names();
   }
 
   template <int dim>
   void OrthotropicDamage<dim>::initialize_state(dealii::ArrayView<double> state) const
   {
-    if (state.size() != damage::OrthotropicDamageModel::n_state)
+    if (state.size() != n_state_variables())
       throw std::logic_error("orthotropic damage: state has the wrong size");
     model().initialize_state(state.data());
   }
@@ -318,21 +330,22 @@ namespace fracas
     const auto &m = model();
     for (unsigned int q = 0; q < in.n_points(); ++q)
       {
-        if (in.state[q].size() != damage::OrthotropicDamageModel::n_state ||
-            in.committed[q].size() != damage::OrthotropicDamageModel::n_state)
+        if (in.state[q].size() != n_state_variables() || in.committed[q].size() != n_state_variables())
           throw std::logic_error("orthotropic damage: state has the wrong size");
         Eigen::Matrix3d eps = Eigen::Matrix3d::Zero();
         for (unsigned int i = 0; i < dim; ++i)
           for (unsigned int j = 0; j < dim; ++j)
             eps(i, j) = in.strain[q][i][j];
-        const auto r = m.update(eps, in.committed[q].data(), in.state[q].data(), in.element_size);
+        const auto r =
+          m.update(eps, in.committed[q].data(), in.state[q].data(), in.element_size, in.time_step);
         if (!r.stress.allFinite())
           throw NumericalFailure("orthotropic damage: non-finite stress", 0, in.time);
         out.stress[q] = mandel_to_tensor<dim>(r.stress);
         if (in.need_tangent)
           out.tangent[q] = mandel_to_tensor<dim>(
-            parameters.numerical_tangent ? m.numerical_tangent(eps, in.committed[q].data(), in.element_size) :
-                                           r.stiffness);
+            parameters.numerical_tangent && !parameters.implex ?
+              m.numerical_tangent(eps, in.committed[q].data(), in.element_size, in.time_step) :
+              r.stiffness); // IMPL-EX: the stress is linear in eps, r.stiffness is exact
         out.stored_energy_density[q]     = r.stored_energy;
         out.dissipated_energy_density[q] = r.dissipated_energy;
       }

@@ -38,6 +38,18 @@ namespace fracas
       return n;
     }
 
+    std::vector<std::string> OrthotropicDamageModel::state_names_of_model() const
+    {
+      std::vector<std::string> n = state_names();
+      if (prm.implex)
+        for (const char *s : {"implex previous damage I", "implex previous damage II",
+                              "implex previous damage III", "implex previous step",
+                              "implex stress damage I", "implex stress damage II",
+                              "implex stress damage III"})
+          n.emplace_back(s);
+      return n;
+    }
+
     OrthotropicDamageModel::OrthotropicDamageModel(const OrthotropicDamageParameters &p,
                                                    const PlaneMode                    plane_mode)
       : prm(p)
@@ -64,7 +76,7 @@ namespace fracas
 
     void OrthotropicDamageModel::initialize_state(double *s) const
     {
-      std::fill(s, s + n_state, 0.);
+      std::fill(s, s + state_size(), 0.);
       for (unsigned int i = 0; i < 3; ++i)
         {
           const double r0      = prm.isotropic ? prm.onset[0] : prm.onset[i];
@@ -90,6 +102,25 @@ namespace fracas
 
     Matrix6 OrthotropicDamageModel::elastic_stiffness() const { return L_reduced; }
 
+    Matrix6 OrthotropicDamageModel::damaged_stiffness(const Eigen::Vector3d &w,
+                                                      const Eigen::Matrix3d &Qd) const
+    {
+      if (w[0] == 0. && w[1] == 0. && w[2] == 0.)
+        return L_reduced; // undamaged: no change of basis needed
+      if (prm.isotropic)
+        return reduce((1. - w[0]) * L_gcs); // Remark 1: (1 - w) L
+      // eq. 4.13 (seed_notes item 1): Chow-Wang damage effect tensor in the DCS.
+      Vector6 Wd;
+      const Eigen::Vector3d m = (Eigen::Vector3d::Ones() - w).cwiseMax(0.);
+      Wd << std::sqrt(m[0]), std::sqrt(m[1]), std::sqrt(m[2]), std::sqrt(std::sqrt(m[1] * m[2])),
+        std::sqrt(std::sqrt(m[2] * m[0])), std::sqrt(std::sqrt(m[0] * m[1]));
+      // eq. 4.16 in the DCS, rotated back to the GCS (eq. 4.11): P maps GCS components to
+      // DCS components, the DCS axes being Q' Q~ in the GCS.
+      const Matrix6 P  = mandel_change_of_basis(prm.axes * Qd);
+      const Matrix6 Ld = P * L_gcs * P.transpose();
+      return reduce(P.transpose() * (Wd.asDiagonal() * Ld * Wd.asDiagonal()) * P);
+    }
+
     bool OrthotropicDamageModel::point_failed(const double *s) const
     {
       return s[failed_fraction] >= prm.erosion_threshold;
@@ -99,9 +130,10 @@ namespace fracas
 
     Matrix6 OrthotropicDamageModel::numerical_tangent(const Eigen::Matrix3d &eps,
                                                       const double          *committed,
-                                                      const double           element_size) const
+                                                      const double           element_size,
+                                                      const double           time_step) const
     {
-      std::vector<double> scratch(n_state);
+      std::vector<double> scratch(state_size());
       const Vector6       e0 = to_mandel(eps);
       const double delta = 1e-7 * std::max(e0.norm(), prm.onset.minCoeff());
       Matrix6      T     = Matrix6::Zero();
@@ -112,8 +144,10 @@ namespace fracas
           Vector6 ep = e0, em = e0;
           ep[k] += delta;
           em[k] -= delta;
-          const Vector6 sp = update(from_mandel(ep), committed, scratch.data(), element_size).stress;
-          const Vector6 sm = update(from_mandel(em), committed, scratch.data(), element_size).stress;
+          const Vector6 sp =
+            update(from_mandel(ep), committed, scratch.data(), element_size, time_step).stress;
+          const Vector6 sm =
+            update(from_mandel(em), committed, scratch.data(), element_size, time_step).stress;
           T.col(k)         = (sp - sm) / (2. * delta);
         }
       return T;
@@ -212,9 +246,10 @@ namespace fracas
     OrthotropicDamageModel::Result OrthotropicDamageModel::update(const Eigen::Matrix3d &eps,
                                                                   const double          *committed,
                                                                   double                *state,
-                                                                  const double element_size) const
+                                                                  const double element_size,
+                                                                  const double time_step) const
     {
-      std::copy(committed, committed + n_state, state);
+      std::copy(committed, committed + state_size(), state);
 
       // Box 4.1 step 1: strain in the MCS, eps'_ij = Q'_ki Q'_lj eps_kl.
       const Eigen::Matrix3d eps_m = prm.axes.transpose() * eps * prm.axes;
@@ -365,22 +400,37 @@ namespace fracas
         state[damage_variable + d] = w[d];
 
       Result r;
-      if (w[0] == 0. && w[1] == 0. && w[2] == 0.)
-        r.stiffness = L_reduced; // undamaged: no change of basis needed
-      else if (prm.isotropic)
-        r.stiffness = reduce((1. - w[0]) * L_gcs); // Remark 1: (1 - w) L
+      if (!prm.implex)
+        r.stiffness = damaged_stiffness(w, Qd);
       else
         {
-          // eq. 4.13 (seed_notes item 1): Chow-Wang damage effect tensor in the DCS.
-          Vector6 Wd;
-          const Eigen::Vector3d m = (Eigen::Vector3d::Ones() - w).cwiseMax(0.);
-          Wd << std::sqrt(m[0]), std::sqrt(m[1]), std::sqrt(m[2]), std::sqrt(std::sqrt(m[1] * m[2])),
-            std::sqrt(std::sqrt(m[2] * m[0])), std::sqrt(std::sqrt(m[0] * m[1]));
-          // eq. 4.16 in the DCS, rotated back to the GCS (eq. 4.11): P maps GCS components to
-          // DCS components, the DCS axes being Q' Q~ in the GCS.
-          const Matrix6 P  = mandel_change_of_basis(prm.axes * Qd);
-          const Matrix6 Ld = P * L_gcs * P.transpose();
-          r.stiffness      = reduce(P.transpose() * (Wd.asDiagonal() * Ld * Wd.asDiagonal()) * P);
+          // IMPL-EX (Oliver, Huespe & Cante 2008): the stress of this step uses the damage
+          // extrapolated from the committed step n and the one before it, in the DCS of the
+          // committed state; the implicit update above is what the state keeps (and what the
+          // next step extrapolates from once it is committed).
+          Eigen::Vector3d w_n, w_nm1;
+          for (int d = 0; d < 3; ++d)
+            {
+              w_n[d]   = committed[damage_variable + d];
+              w_nm1[d] = committed[implex_previous_damage + d];
+            }
+          const double    dt_n  = committed[implex_previous_step];
+          const double    ratio = dt_n > 0. && time_step > 0. ? time_step / dt_n : 0.;
+          Eigen::Vector3d w_x   = w_n + ratio * (w_n - w_nm1);
+          const double    cap   = prm.residual_stiffness > 0. ? 1. - prm.residual_stiffness : 1.;
+          for (int d = 0; d < 3; ++d)
+            w_x[d] = std::min(cap, std::max(w_n[d], w_x[d]));
+          Eigen::Matrix3d Qc = Eigen::Matrix3d::Identity();
+          const Eigen::Vector3d v(committed[dcs_rotation], committed[dcs_rotation + 1],
+                                  committed[dcs_rotation + 2]);
+          if (v.norm() > 0.)
+            Qc = Eigen::AngleAxisd(v.norm(), v / v.norm()).toRotationMatrix();
+          r.stiffness = damaged_stiffness(w_x, Qc);
+          for (int d = 0; d < 3; ++d)
+            state[implex_previous_damage + d] = w_n[d];
+          state[implex_previous_step] = time_step;
+          for (int d = 0; d < 3; ++d)
+            state[implex_stress_damage + d] = w_x[d];
         }
 
       // Stress; energy bookkeeping by the trapezoidal rule on the work.

@@ -2,3 +2,6 @@
 # robustness checks (too large an element for the rescaled law; a run to full damage).
 fracas_add_script_test(regression_four_point_bending ${CMAKE_CURRENT_SOURCE_DIR}/coarse.py "regression;fast")
 fracas_add_script_test(input_four_point_bending_robustness ${CMAKE_CURRENT_SOURCE_DIR}/robustness.py "input;fast")
+# IMPL-EX (the prm's default): coarse mesh to 0.5 mm without exit 3, and the brittle beam through
+# its snap-back to the failure of the section.
+fracas_add_script_test(regression_four_point_bending_implex ${CMAKE_CURRENT_SOURCE_DIR}/implex.py "regression;fast")

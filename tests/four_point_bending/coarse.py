@@ -1,5 +1,5 @@
 """Four-point bending regression on the coarse mesh (prm/four_point_bending.prm, rescaling,
-quasi-static Newton, loading plates down by 0.45 mm): peak load, displacement at the peak and
+quasi-static Newton with the implicit stress update, loading plates down by 0.45 mm): peak load, displacement at the peak and
 dissipated energy against reference values of a committed run, the crack zone between the loading
 points and the energy balance W_ext = stored + dissipated."""
 import os
@@ -14,8 +14,14 @@ B = 0.015
 # at 0.458 mm on this mesh (exit 3), so the run ends at 0.45 mm and the dissipated energy is the
 # post-fix run's (117 load steps, 1145 Newton iterations); its peak matched the old one to 0.04 %.
 REF = {"peak_load_N": 417.367, "disp_at_peak_mm": 0.1791, "dissipated_J": 0.0712576}
+# The implicit path (Box 4.1 with the numerical consistent tangent) with the load steps this
+# reference was made with; the prm's default is IMPL-EX since issue 5's third session (its own
+# regression: tests/four_point_bending/implex.py).
+IMPLICIT = ["Material model/Orthotropic damage/Stress integration=implicit",
+            "Time integrator/Quasi-static newton/Initial step=0.005",
+            "Time integrator/Quasi-static newton/Maximum step=0.01"]
 rc, so, se, out = run(prm_path("prm", "four_point_bending.prm"),
-                      ["Boundary conditions/Prescribed displacement=load: y = -4.5e-4", "Output/VTU frames=0"],
+                      ["Boundary conditions/Prescribed displacement=load: y = -4.5e-4", "Output/VTU frames=0"] + IMPLICIT,
                       out=os.path.join(SCRATCH, "coarse"))
 check(rc == 0, "coarse rescaling runs (rc=%d) %s" % (rc, se[-300:]))
 if rc == 0:

@@ -27,7 +27,11 @@ check("Reference element size" in msg and "too large" in msg and "admissible" in
 rc, so, se, out = run(prm, ["Boundary conditions/Prescribed displacement=load: y = -5e-4", "Output/VTU frames=1",
                             "Material model/Orthotropic damage/Failure effective strains=0.002, 0.002, 0.002",
                             "Material model/Orthotropic damage/Piecewise linear law=7.6470588235294e-4:6.5e6, 0.002:0",
-                            "Time integrator/Quasi-static newton/Maximum step=0.02"],
+                            "Time integrator/Quasi-static newton/Maximum step=0.02",
+                            # the implicit path and steps this case was written for (the prm's
+                            # default is IMPL-EX now; its full-damage run: implex.py)
+                            "Material model/Orthotropic damage/Stress integration=implicit",
+                            "Time integrator/Quasi-static newton/Initial step=0.005"],
                       out=os.path.join(SCRATCH, "full_damage"))
 check(rc in (0, 3), "full damage: exit 0 or 3 (got %d) %s" % (rc, se[-300:]))
 if rc == 3:

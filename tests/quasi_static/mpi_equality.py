@@ -12,7 +12,8 @@ from fracas_test import *  # noqa: E402,F401
 
 base = ["Boundary conditions/Prescribed displacement=load: y = -1.2e-4", "Output/VTU frames=0",
         "Time integrator/Quasi-static newton/Initial step=0.1",
-        "Time integrator/Quasi-static newton/Maximum step=0.1"]
+        "Time integrator/Quasi-static newton/Maximum step=0.1",
+        "Material model/Orthotropic damage/Stress integration=implicit"]
 cases = {
     "nonlocal_klu": base + ["Material model/Orthotropic damage/Regularization=staggered nonlocal"],
     "rescaling_gmres": base + ["Time integrator/Quasi-static newton/Linear solver=gmres"],

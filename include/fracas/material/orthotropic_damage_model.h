@@ -91,6 +91,19 @@ namespace fracas
           variables are capped at 1 - residual_stiffness, so that an implicit tangent stays
           regular. 0 (the default) is the model of the seed. */
       double           residual_stiffness = 0.;
+      /** IMPL-EX (Oliver, Huespe & Cante 2008; issue 5): the stress of a step uses damage
+          variables extrapolated linearly in the pseudo time from the last two committed steps,
+          w~ = w_n + (dt_{n+1} / dt_n) (w_n - w_{n-1}), never below w_n, capped like w, in the
+          DCS of the last committed surface expansion. (w~ is not forced to be monotone from step
+          to step: after a burst of damage it can fall below the last step's w~, a small healing
+          whose energy error vanishes with the step size. Forcing it monotone was tried and
+          rejected: it ratchets every overshoot into permanent extra damage, and the four-point
+          bending beams on the finer meshes then broke through at a fraction of the load.) The stress is then linear in the strain and the secant
+          stiffness at w~ is its exact tangent; the implicit update of Box 4.1 is still done and
+          is what the state keeps (committed after convergence). Needs the step size
+          (MaterialInputs::time_step) and 7 more state variables (implex_*). false (the
+          default): the implicit model, state size n_state. */
+      bool             implex             = false;
     };
 
     class OrthotropicDamageModel
@@ -109,9 +122,18 @@ namespace fracas
         work                   = 28, // 1: int sigma : d eps (trapezoidal)
         failed_fraction        = 29, // 1: max over history and directions of x_q / k1_q
         dcs_rotation           = 30, // 3: DCS of the last surface expansion (rotation vector, MCS)
-        n_state                = 33
+        n_state                = 33,
+        // IMPL-EX only (parameters().implex): appended, so that the implicit model keeps 33.
+        implex_previous_damage = 33, // 3: w of the step before the committed one
+        implex_previous_step   = 36, // 1: the committed step's size dt_n
+        implex_stress_damage   = 37, // 3: the extrapolated w~ the stress of the step used (output)
+        n_state_implex         = 40
       };
       static std::vector<std::string> state_names();
+      /** The state size of this model: n_state, or n_state_implex with IMPL-EX. */
+      unsigned int state_size() const { return prm.implex ? n_state_implex : n_state; }
+      /** state_names() for this model (the IMPL-EX variables appended when on). */
+      std::vector<std::string> state_names_of_model() const;
 
       struct Result
       {
@@ -129,12 +151,12 @@ namespace fracas
 
       /** Box 4.1 for the strain eps (GCS) from the committed state; writes the updated state. */
       Result update(const Eigen::Matrix3d &eps, const double *committed, double *state,
-                    double element_size) const;
+                    double element_size, double time_step = 0.) const;
 
       /** d sigma / d eps (Mandel, GCS) by central differences of update() from the committed
           state: the consistent tangent of the algorithm. 13 updates in 3D, 7 in 2D. */
       Matrix6 numerical_tangent(const Eigen::Matrix3d &eps, const double *committed,
-                                double element_size) const;
+                                double element_size, double time_step = 0.) const;
 
       /** Undamaged stiffness in the GCS (plane stress: condensed). */
       Matrix6 elastic_stiffness() const;
@@ -162,6 +184,8 @@ namespace fracas
 
     private:
       Matrix6 reduce(const Matrix6 &C) const;
+      /** Damaged stiffness (GCS; plane stress: condensed) of damage w in the DCS Qd (MCS). */
+      Matrix6 damaged_stiffness(const Eigen::Vector3d &w, const Eigen::Matrix3d &Qd) const;
 
       OrthotropicDamageParameters prm;
       PlaneMode                   plane;
