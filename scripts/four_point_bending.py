@@ -101,7 +101,7 @@ def main():
             diss = h["dissipated"][-1] * B
             reached = d[-1]
             nit = int(s.get("newton_iterations", np.sum(h["newton_iterations"])))
-            runs[(method, mesh)] = dict(d=d, P=P, rc=rc, out=out, s=s, reached=reached)
+            runs[(method, mesh)] = dict(d=d, P=P, D=h["dissipated"] * B, rc=rc, out=out, s=s, reached=reached)
             table.append(dict(mesh=mesh, method=method, peak_load_N=P[i], disp_at_peak_mm=d[i],
                               dissipated_J=diss, newton_iterations=nit, wall_s=wall, rc=rc, reached_mm=reached,
                               steps=int(s.get("steps", len(d) - 1)), cutbacks=int(s.get("cutbacks", 0)),
@@ -153,7 +153,7 @@ def main():
         mesh = mesh[-1]
         f = os.path.join(runs[(method, mesh)]["out"], "damage_cells.csv")
         data = np.loadtxt(f, delimiter=",", skiprows=1, ndmin=2)
-        x, y, w = data[:, 0] * 1e3, data[:, 1] * 1e3, data[:, 2]
+        x, y, w = data[:, 0] * 1e3, data[:, 1] * 1e3, np.minimum(data[:, 2], 0.999)  # 1.0 would fall outside the top level
         sc = ax.tricontourf(x, y, w, levels=np.linspace(0, 1, 11), cmap="inferno_r")
         for xl in (38.333, 71.667):
             ax.axvline(xl, color="c", lw=0.8)
@@ -176,12 +176,17 @@ def main():
             continue
         pk = [r["peak_load_N"] for r in done]
         ds = [r["dissipated_J"] for r in done]
-        spreads[method] = dict(meshes=[r["mesh"] for r in done],
-                               peak_spread=(max(pk) - min(pk)) / np.mean(pk),
-                               dissipation_spread=(max(ds) - min(ds)) / np.mean(ds))
-        print("%s over %s: peak spread %.2f %%, dissipation spread %.2f %%"
-              % (method, ",".join(spreads[method]["meshes"]), 100 * spreads[method]["peak_spread"],
-                 100 * spreads[method]["dissipation_spread"]))
+        # dissipation and load at 0.3 mm, interpolated in the curves (the runs' own steps)
+        d3 = [float(np.interp(0.3, runs[(method, r["mesh"])]["d"], runs[(method, r["mesh"])]["D"])) for r in done]
+        p3 = [float(np.interp(0.3, runs[(method, r["mesh"])]["d"], runs[(method, r["mesh"])]["P"])) for r in done]
+        spr = lambda v: (max(v) - min(v)) / np.mean(v)
+        spreads[method] = dict(meshes=[r["mesh"] for r in done], peak_spread=spr(pk),
+                               dissipation_spread=spr(ds), dissipated_J_at_0_3mm=d3,
+                               dissipation_spread_at_0_3mm=spr(d3), load_N_at_0_3mm=p3)
+        print("%s over %s: peak spread %.2f %%, dissipation spread %.2f %% (to the end), %.2f %% (to 0.3 mm: %s J); "
+              "load at 0.3 mm %s N"
+              % (method, ",".join(spreads[method]["meshes"]), 100 * spr(pk), 100 * spr(ds), 100 * spr(d3),
+                 " / ".join("%.4f" % x for x in d3), " / ".join("%.1f" % x for x in p3)))
     json.dump(spreads, open(os.path.join(a.out, "spreads.json"), "w"), indent=1)
     print("wrote results/four_point_bending.csv and PNGs; table:")
     for r in table:

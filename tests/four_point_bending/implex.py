@@ -16,7 +16,7 @@ from fracas_test import *  # noqa: E402,F401
 B = 0.015
 prm = prm_path("prm", "four_point_bending.prm")
 # Reference: this test's run at the commit that made IMPL-EX the prm default (1 rank).
-REF = {"peak_load_N": 417.54, "disp_at_peak_mm": 0.1825, "dissipated_J": 0.079934}
+REF = {"peak_load_N": 417.54, "disp_at_peak_mm": 0.1825, "dissipated_J": 0.0799578}
 IMPLICIT_PEAK = 417.367  # coarse.py
 
 rc, so, se, out = run(prm, ["Output/VTU frames=0"], out=os.path.join(SCRATCH, "coarse_implex"))

@@ -46,6 +46,8 @@ for frac in (0.01, 0.000625):
     check(s["newton_iterations"] <= s["steps"], "step %g: at most one Newton iteration per step" % frac)
     check(s["energy_balance_error_max"] < 1e-6, "step %g: energy balance %.1e" % (frac, s["energy_balance_error_max"]))
     check(all(x == x for x in c["reaction_right_x"]), "step %g: no NaN" % frac)
+    if frac < 0.001:  # IMPL-EX overshoots the peak by a lag of one step: 9 % with 100 steps
+        check(abs(peak - 1) < 0.02, "step %g: peak force f_t A within 2 %% (%.4f)" % (frac, peak))
     if ref:
         err[frac] = abs(r - ref)
 if ref and len(err) == 2:
