@@ -7,7 +7,9 @@ Dynamic relaxation = the explicit central-difference integrator with mass dampin
 1/s, about the first bending frequency 2 pi 1.4 kHz), mass scaling to a 5 us step and the
 displacement ramped over 10 ms (about 14 periods of the first bending mode), then held until the
 out-of-balance force on the free dofs is below 1e-3 of the reactions (Residual stop tolerance).
-Newton: prm/four_point_bending.prm as is. Both run in this script, one after the other.
+Newton: prm/four_point_bending.prm as is (IMPL-EX since issue 5 session 3; the committed
+results/four_point_bending_dr.* predate that and were made with the implicit update). Both run
+in this script, one after the other.
 
 Writes results/four_point_bending_dr.csv (one row per solver) and
 results/four_point_bending_dr.png (load-displacement of both).
@@ -34,7 +36,10 @@ COMMON = ["Scene/Four point bending/Mesh=coarse", "Material model/Orthotropic da
           "Boundary conditions/Prescribed displacement=load: y = %g" % -END, "Output/VTU frames=0"]
 SOLVERS = {
     "newton": [],
+    # The explicit integrator with the implicit (Box 4.1) stress update: the prm's IMPL-EX
+    # default is meant for Newton (each load step linear), not for explicit time steps.
     "dynamic relaxation": ["Time integrator/Model name=explicit central difference",
+                           "Material model/Orthotropic damage/Stress integration=implicit",
                            "Boundary conditions/Ramp time=0.01",
                            "Time integrator/Explicit central difference/End time=0.02",
                            "Time integrator/Explicit central difference/Mass damping=1e4",
