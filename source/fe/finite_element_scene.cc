@@ -1,9 +1,11 @@
 // The Scene that runs a MeshScene<dim> with the chosen material and time integrator.
+#include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
 
 #include <fracas/core/input_error.h>
 #include <fracas/core/scene.h>
 #include <fracas/fe/solid_problem.h>
+#include <fracas/fe/staggered_nonlocal.h>
 #include <fracas/integrator/interface.h>
 #include <fracas/output/writer.h>
 
@@ -162,6 +164,19 @@ namespace fracas
       Json &t = s.object("timers");
       for (const auto &[section, time] : P.timer.get_summary_data(TimerOutput::total_wall_time))
         t.set(section, time);
+      if (P.nonlocal) // what the staggered nonlocal operator cost: pairs stored, rows summed
+        {
+          const auto  &op    = P.nonlocal->op();
+          const double n     = Utilities::MPI::sum(double(op.n_owned()), P.comm);
+          const double pairs = Utilities::MPI::sum(double(op.n_pairs()), P.comm);
+          const double rows  = Utilities::MPI::sum(P.nonlocal->rows_visited_total(), P.comm);
+          const double ups   = std::max<double>(1., P.nonlocal->n_updates());
+          Json        &nl    = s.object("nonlocal");
+          nl.set("points", n);
+          nl.set("mean_neighbours", n > 0 ? pairs / n : 0.);
+          nl.set("pre_passes", double(P.nonlocal->n_updates()));
+          nl.set("mean_fraction_of_rows_summed", n > 0 ? rows / (ups * n) : 0.);
+        }
     }
   };
 

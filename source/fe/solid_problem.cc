@@ -134,6 +134,7 @@ namespace fracas
                 states.push_back(&cells[ci].points[q]->committed);
               }
           }
+        TimerOutput::Scope t(timer, "nonlocal setup");
         nonlocal = std::make_unique<NonlocalPointField<dim>>(comm, positions, states, request);
       }
   }
@@ -648,7 +649,10 @@ namespace fracas
     if (material->finite_strain()) // corotational kinematics (issue 6): see the end of this file
       return internal_force_finite_strain(u, u_old, f, time, time_step);
     if (nonlocal) // staggered nonlocal pre-pass: neighbours' converged values (eq. 4.45)
-      nonlocal->update();
+      {
+        TimerOutput::Scope t(timer, "nonlocal pre-pass");
+        nonlocal->update();
+      }
     ForceTotals                  totals;
     const unsigned int           nd = fe.n_dofs_per_cell();
     static thread_local MaterialInputs<dim>  in;

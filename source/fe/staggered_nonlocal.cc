@@ -1,5 +1,5 @@
 // The staggered nonlocal operator (seed eqs. 4.41-4.45): neighbour sets by binning, normalized
-// bell-kernel weights (eq. 4.42, computed with damage::bell_weight of eq. 4.41), ghost
+// bell-kernel weights (eq. 4.42, the bell kernel of eq. 4.41 as damage::bell_weight), ghost
 // quadrature points across MPI ranks. See include/fracas/fe/staggered_nonlocal.h.
 #include <fracas/fe/staggered_nonlocal.h>
 #include <fracas/material/nonlocal_kernel.h>
@@ -143,6 +143,7 @@ namespace fracas
     self.resize(n_local);
     std::vector<unsigned int> idx;
     std::vector<double>       w;
+    const double              R2_reject = (R * (1. + 1e-9)) * (R * (1. + 1e-9));
     for (unsigned int i = 0; i < n_local; ++i)
       {
         long b[3], c[3];
@@ -164,10 +165,17 @@ namespace fracas
               continue;
             for (const unsigned int j : it->second)
               {
-                const double r = x[i].distance(pos(j));
+                // Most candidates of the 3^dim bins lie outside R: reject them on the squared
+                // distance (with a margin, so that the test on r below decides every
+                // borderline case exactly as before), before the square root.
+                const double r2 = x[i].distance_square(pos(j));
+                if (r2 > R2_reject)
+                  continue;
+                const double r = std::sqrt(r2);
                 if (r >= R)
                   continue;
-                const double a = damage::bell_weight(r, R); // eq. 4.41
+                const double q = 1. - r * r / (R * R); // eq. 4.41, as damage::bell_weight
+                const double a = q * q;
                 sum += a;
                 if (j == i)
                   w_self = a;
@@ -187,6 +195,23 @@ namespace fracas
           }
         row.push_back(col.size());
       }
+
+    // Ghost columns transposed (which owned rows hold ghost g), for apply()'s row selection.
+    const unsigned int n_ghosts = ghost_positions.size();
+    ghost_row_start.assign(n_ghosts + 1, 0);
+    for (const unsigned int j : col)
+      if (j >= n_local)
+        ++ghost_row_start[j - n_local + 1];
+    for (unsigned int g = 0; g < n_ghosts; ++g)
+      ghost_row_start[g + 1] += ghost_row_start[g];
+    ghost_rows.resize(ghost_row_start[n_ghosts]);
+    {
+      std::vector<unsigned int> fill(ghost_row_start.begin(), ghost_row_start.end() - 1);
+      for (unsigned int i = 0; i < n_local; ++i)
+        for (unsigned int k = row[i]; k < row[i + 1]; ++k)
+          if (col[k] >= n_local)
+            ghost_rows[fill[col[k] - n_local]++] = i;
+    }
   }
 
   template <int dim>
@@ -235,13 +260,59 @@ namespace fracas
     const std::vector<double> ghosts = exchange(values, n_comp);
     self_weights                     = self;
     shares.assign(std::size_t(n_local) * n_comp, 0.);
-    for (unsigned int i = 0; i < n_local; ++i)
+
+    // Rows to sum: those holding a point whose value is not zero (NaN counts as non-zero, so a
+    // bad value still propagates). Every other share is a sum of exact zeros.
+    const auto nonzero = [n_comp](const double *v) {
+      for (unsigned int c = 0; c < n_comp; ++c)
+        if (v[c] != 0.)
+          return true;
+      return false;
+    };
+    const unsigned int n_ghosts = ghost_positions.size();
+    std::vector<unsigned int> active_owned, active_ghosts;
+    for (unsigned int j = 0; j < n_local; ++j)
+      if (nonzero(&values[std::size_t(j) * n_comp]))
+        active_owned.push_back(j);
+    for (unsigned int g = 0; g < n_ghosts; ++g)
+      if (nonzero(&ghosts[std::size_t(g) * n_comp]))
+        active_ghosts.push_back(g);
+    last_active = active_owned.size() + active_ghosts.size();
+
+    marked_rows.clear();
+    if (2 * std::size_t(active_owned.size()) > n_local) // most rows are needed: skip the marking
+      for (unsigned int i = 0; i < n_local; ++i)
+        marked_rows.push_back(i);
+    else
+      {
+        row_marked.assign(n_local, 0);
+        const auto mark = [&](const unsigned int i) {
+          if (!row_marked[i])
+            {
+              row_marked[i] = 1;
+              marked_rows.push_back(i);
+            }
+        };
+        // The pattern is symmetric among owned points (|x_I - x_J| < R both ways), so row j
+        // lists the owned rows that hold j; the ghosts' rows are kept transposed.
+        for (const unsigned int j : active_owned)
+          for (unsigned int k = row[j]; k < row[j + 1]; ++k)
+            if (col[k] < n_local)
+              mark(col[k]);
+        for (const unsigned int g : active_ghosts)
+          for (unsigned int t = ghost_row_start[g]; t < ghost_row_start[g + 1]; ++t)
+            mark(ghost_rows[t]);
+      }
+    last_rows_visited = marked_rows.size();
+
+    for (const unsigned int i : marked_rows)
       for (unsigned int k = row[i]; k < row[i + 1]; ++k)
         {
           const unsigned int j = col[k];
-          const double      *v = j < n_local ? &values[j * n_comp] : &ghosts[(j - n_local) * n_comp];
+          const double      *v = j < n_local ? &values[std::size_t(j) * n_comp] :
+                                               &ghosts[std::size_t(j - n_local) * n_comp];
           for (unsigned int c = 0; c < n_comp; ++c)
-            shares[i * n_comp + c] += weight[k] * v[c]; // eq. 4.45, J != I at step n
+            shares[std::size_t(i) * n_comp + c] += weight[k] * v[c]; // eq. 4.45, J != I at step n
         }
   }
 
@@ -279,6 +350,8 @@ namespace fracas
       for (unsigned int c = 0; c < nc; ++c)
         values[i * nc + c] = (*committed[i])[request.field[c]];
     nonlocal.apply(values, nc, self_weights, shares);
+    ++updates;
+    rows_visited_sum += nonlocal.rows_visited();
     for (unsigned int i = 0; i < committed.size(); ++i)
       {
         std::vector<double> &s = *committed[i];

@@ -167,3 +167,47 @@ BOOST_AUTO_TEST_CASE(distributed_equals_serial)
   BOOST_TEST(worst < 1e-13);
   BOOST_TEST(Utilities::MPI::sum(static_cast<unsigned int>(x.size()), MPI_COMM_WORLD) == all.size());
 }
+
+BOOST_AUTO_TEST_CASE(sparse_field_sums_only_the_rows_it_touches_and_equals_the_full_sum)
+{
+  // A field that is zero except in a narrow band (as the softening strains of a crack): apply()
+  // sums only the rows within R of the band, and must give exactly (bit for bit) the full sum
+  // over every row, which is recomputed here from neighbours() with ghost values from exchange().
+  const auto                         x = gauss_points(MPI_COMM_WORLD, true);
+  const fracas::StaggeredNonlocal<2> op(MPI_COMM_WORLD, x, R);
+  const unsigned int                 nc = 3;
+  for (const double band : {0.05, 0.2, 5.0}) // a thin band, a wider one, the whole mesh
+    {
+      std::vector<double> f(x.size() * nc, 0.);
+      for (unsigned int i = 0; i < x.size(); ++i)
+        if (std::abs(x[i][0] - 1.1 - 0.3 * x[i][1]) < band)
+          for (unsigned int c = 0; c < nc; ++c)
+            f[i * nc + c] = std::sin(7 * x[i][0] + c) * std::exp(x[i][1]) + 0.1 * c;
+      std::vector<double> s, share;
+      op.apply(f, nc, s, share);
+      const std::vector<double> ghosts = op.exchange(f, nc);
+      std::vector<unsigned int> idx;
+      std::vector<double>       w;
+      unsigned int              mismatches = 0, nonzero_rows = 0;
+      for (unsigned int i = 0; i < x.size(); ++i)
+        {
+          op.neighbours(i, idx, w);
+          double full[nc] = {0., 0., 0.};
+          for (unsigned int k = 0; k < idx.size(); ++k)
+            for (unsigned int c = 0; c < nc; ++c)
+              full[c] += w[k] * (idx[k] < x.size() ? f[idx[k] * nc + c] : ghosts[(idx[k] - x.size()) * nc + c]);
+          for (unsigned int c = 0; c < nc; ++c)
+            mismatches += (full[c] != share[i * nc + c]); // exact: same terms, same order
+          nonzero_rows += (full[0] != 0. || full[1] != 0. || full[2] != 0.);
+        }
+      BOOST_TEST(Utilities::MPI::sum(mismatches, MPI_COMM_WORLD) == 0u);
+      // Every row with a non-zero share was summed; a thin band leaves most rows out.
+      BOOST_TEST(op.rows_visited() >= nonzero_rows);
+      const unsigned int visited = Utilities::MPI::sum(op.rows_visited(), MPI_COMM_WORLD);
+      const unsigned int n_all   = Utilities::MPI::sum(static_cast<unsigned int>(x.size()), MPI_COMM_WORLD);
+      if (band < 0.1)
+        BOOST_TEST(visited < n_all / 2);
+      if (band > 1.)
+        BOOST_TEST(visited == n_all);
+    }
+}

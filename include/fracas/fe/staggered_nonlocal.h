@@ -17,6 +17,12 @@
 // the bounding box of its points; each rank sends, once, the positions of its points within R of
 // another rank's box, and then, every step, their values (ghost quadrature points). The weights
 // are stored per point (CSR) and reused every step.
+//
+// Cost. A step visits only the rows whose neighbourhood holds a non-zero value (in Ch. 4 the
+// softening strains are exactly zero until a point's surface passes the onset surface, so in a
+// fracture run only the process zone and its R-neighbourhood are summed); every other share is
+// exactly zero. The visited rows are summed in the same order as the full sum, so the result is
+// bit-identical to visiting every row. The last step's counts: rows_visited(), active_points().
 #include <deal.II/base/point.h>
 
 #include <fracas/material/interface.h>
@@ -57,6 +63,12 @@ namespace fracas
     /** Ghost values of a field [ghost][component] (collective). */
     std::vector<double> exchange(const std::vector<double> &values, unsigned int n_comp) const;
 
+    /** Stored neighbour pairs (CSR entries) of the owned points. */
+    std::size_t n_pairs() const { return col.size(); }
+    /** Of the last apply(): rows summed, and points (owned + ghost) with a non-zero value. */
+    unsigned int rows_visited() const { return last_rows_visited; }
+    unsigned int active_points() const { return last_active; }
+
   private:
     MPI_Comm                           comm;
     double                             R;
@@ -69,6 +81,12 @@ namespace fracas
     // CSR over owned points, J != I.
     std::vector<unsigned int> row, col;
     std::vector<double>       weight, self;
+    // Transposed pattern of the ghost columns: for ghost g, the owned rows that hold it.
+    std::vector<unsigned int> ghost_row_start, ghost_rows;
+    // Work arrays of apply() (mutable: apply() is logically const).
+    mutable std::vector<unsigned char> row_marked;
+    mutable std::vector<unsigned int>  marked_rows;
+    mutable unsigned int               last_rows_visited = 0, last_active = 0;
   };
 
   /** The operator bound to the points' state vectors as a material's NonlocalRequest asks:
@@ -84,11 +102,16 @@ namespace fracas
                        std::vector<std::vector<double> *> committed, const NonlocalRequest &request);
     void                          update();
     const StaggeredNonlocal<dim> &op() const { return nonlocal; }
+    /** Pre-passes run, and the rows summed over all of them (owned points of this rank). */
+    unsigned long n_updates() const { return updates; }
+    double        rows_visited_total() const { return rows_visited_sum; }
 
   private:
     StaggeredNonlocal<dim>             nonlocal;
     std::vector<std::vector<double> *> committed;
     NonlocalRequest                    request;
     std::vector<double>                values, self_weights, shares;
+    unsigned long                      updates          = 0;
+    double                             rows_visited_sum = 0.;
   };
 } // namespace fracas
