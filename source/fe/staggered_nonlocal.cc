@@ -141,6 +141,23 @@ namespace fracas
     // ---- normalized weights, eq. 4.42, over the points that exist -------------------------
     row.assign(1, 0);
     self.resize(n_local);
+    // Reserve the CSR from the mean point density (a ball of radius R around each point), so that
+    // it is not copied while it grows (at R = 6 h it holds ~430 entries per point).
+    if (n_all > 1)
+      {
+        double volume = 1.;
+        for (int d = 0; d < dim; ++d)
+          {
+            double hi = pos(0)[d];
+            for (unsigned int j = 1; j < n_all; ++j)
+              hi = std::max(hi, pos(j)[d]);
+            volume *= std::max(hi - lo[d], R);
+          }
+        const double ball = dim == 2 ? M_PI * R * R : 4. / 3. * M_PI * R * R * R;
+        const double mean = std::min<double>(n_all, 1.1 * n_all * ball / volume);
+        col.reserve(static_cast<std::size_t>(n_local * mean));
+        weight.reserve(static_cast<std::size_t>(n_local * mean));
+      }
     std::vector<unsigned int> idx;
     std::vector<double>       w;
     const double              R2_reject = (R * (1. + 1e-9)) * (R * (1. + 1e-9));
@@ -269,40 +286,51 @@ namespace fracas
           return true;
       return false;
     };
+    // The rows to sum are kept from call to call: a point is looked at once, the first time its
+    // value is not zero, and then marks the rows that hold it for good. A row marked for a point
+    // whose value is zero again sums zeros, which is still exact; for the softening strains
+    // (never zero again once non-zero) the marked rows are exactly the rows that need summing.
     const unsigned int n_ghosts = ghost_positions.size();
-    std::vector<unsigned int> active_owned, active_ghosts;
+    if (point_seen.size() != n_local + n_ghosts)
+      {
+        point_seen.assign(n_local + n_ghosts, 0);
+        row_marked.assign(n_local, 0);
+        marked_rows.clear();
+      }
+    const auto mark = [&](const unsigned int i) {
+      if (!row_marked[i])
+        {
+          row_marked[i] = 1;
+          marked_rows.push_back(i);
+        }
+    };
+    unsigned int active = 0;
     for (unsigned int j = 0; j < n_local; ++j)
       if (nonzero(&values[std::size_t(j) * n_comp]))
-        active_owned.push_back(j);
+        {
+          ++active;
+          if (!point_seen[j])
+            {
+              point_seen[j] = 1;
+              // The pattern is symmetric among owned points (|x_I - x_J| < R both ways), so row
+              // j lists the owned rows that hold j.
+              for (unsigned int k = row[j]; k < row[j + 1]; ++k)
+                if (col[k] < n_local)
+                  mark(col[k]);
+            }
+        }
     for (unsigned int g = 0; g < n_ghosts; ++g)
       if (nonzero(&ghosts[std::size_t(g) * n_comp]))
-        active_ghosts.push_back(g);
-    last_active = active_owned.size() + active_ghosts.size();
-
-    marked_rows.clear();
-    if (2 * std::size_t(active_owned.size()) > n_local) // most rows are needed: skip the marking
-      for (unsigned int i = 0; i < n_local; ++i)
-        marked_rows.push_back(i);
-    else
-      {
-        row_marked.assign(n_local, 0);
-        const auto mark = [&](const unsigned int i) {
-          if (!row_marked[i])
+        {
+          ++active;
+          if (!point_seen[n_local + g])
             {
-              row_marked[i] = 1;
-              marked_rows.push_back(i);
+              point_seen[n_local + g] = 1;
+              for (unsigned int t = ghost_row_start[g]; t < ghost_row_start[g + 1]; ++t)
+                mark(ghost_rows[t]);
             }
-        };
-        // The pattern is symmetric among owned points (|x_I - x_J| < R both ways), so row j
-        // lists the owned rows that hold j; the ghosts' rows are kept transposed.
-        for (const unsigned int j : active_owned)
-          for (unsigned int k = row[j]; k < row[j + 1]; ++k)
-            if (col[k] < n_local)
-              mark(col[k]);
-        for (const unsigned int g : active_ghosts)
-          for (unsigned int t = ghost_row_start[g]; t < ghost_row_start[g + 1]; ++t)
-            mark(ghost_rows[t]);
-      }
+        }
+    last_active = active;
     last_rows_visited = marked_rows.size();
 
     for (const unsigned int i : marked_rows)

@@ -22,7 +22,9 @@
 // softening strains are exactly zero until a point's surface passes the onset surface, so in a
 // fracture run only the process zone and its R-neighbourhood are summed); every other share is
 // exactly zero. The visited rows are summed in the same order as the full sum, so the result is
-// bit-identical to visiting every row. The last step's counts: rows_visited(), active_points().
+// bit-identical to visiting every row. A row, once needed, stays in the set (the softening
+// strains never return to zero; for a field that does, the set only grows towards all rows and
+// stays exact). The last step's counts: rows_visited(), active_points().
 #include <deal.II/base/point.h>
 
 #include <fracas/material/interface.h>
@@ -83,8 +85,9 @@ namespace fracas
     std::vector<double>       weight, self;
     // Transposed pattern of the ghost columns: for ghost g, the owned rows that hold it.
     std::vector<unsigned int> ghost_row_start, ghost_rows;
-    // Work arrays of apply() (mutable: apply() is logically const).
-    mutable std::vector<unsigned char> row_marked;
+    // The rows apply() sums, kept from call to call (mutable: apply() is logically const):
+    // points (owned, then ghosts) already seen non-zero, and the rows they mark.
+    mutable std::vector<unsigned char> point_seen, row_marked;
     mutable std::vector<unsigned int>  marked_rows;
     mutable unsigned int               last_rows_visited = 0, last_active = 0;
   };
