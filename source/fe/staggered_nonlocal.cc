@@ -1,5 +1,5 @@
 // The staggered nonlocal operator (seed eqs. 4.41-4.45): neighbour sets by binning, normalized
-// bell-kernel weights (eq. 4.42, computed with damage::bell_weight of eq. 4.41), ghost
+// bell-kernel weights (eq. 4.42, the bell kernel of eq. 4.41 as damage::bell_weight), ghost
 // quadrature points across MPI ranks. See include/fracas/fe/staggered_nonlocal.h.
 #include <fracas/fe/staggered_nonlocal.h>
 #include <fracas/material/nonlocal_kernel.h>
@@ -141,8 +141,26 @@ namespace fracas
     // ---- normalized weights, eq. 4.42, over the points that exist -------------------------
     row.assign(1, 0);
     self.resize(n_local);
+    // Reserve the CSR from the mean point density (a ball of radius R around each point), so that
+    // it is not copied while it grows (at R = 6 h it holds ~430 entries per point).
+    if (n_all > 1)
+      {
+        double volume = 1.;
+        for (int d = 0; d < dim; ++d)
+          {
+            double hi = pos(0)[d];
+            for (unsigned int j = 1; j < n_all; ++j)
+              hi = std::max(hi, pos(j)[d]);
+            volume *= std::max(hi - lo[d], R);
+          }
+        const double ball = dim == 2 ? M_PI * R * R : 4. / 3. * M_PI * R * R * R;
+        const double mean = std::min<double>(n_all, 1.1 * n_all * ball / volume);
+        col.reserve(static_cast<std::size_t>(n_local * mean));
+        weight.reserve(static_cast<std::size_t>(n_local * mean));
+      }
     std::vector<unsigned int> idx;
     std::vector<double>       w;
+    const double              R2_reject = (R * (1. + 1e-9)) * (R * (1. + 1e-9));
     for (unsigned int i = 0; i < n_local; ++i)
       {
         long b[3], c[3];
@@ -164,10 +182,17 @@ namespace fracas
               continue;
             for (const unsigned int j : it->second)
               {
-                const double r = x[i].distance(pos(j));
+                // Most candidates of the 3^dim bins lie outside R: reject them on the squared
+                // distance (with a margin, so that the test on r below decides every
+                // borderline case exactly as before), before the square root.
+                const double r2 = x[i].distance_square(pos(j));
+                if (r2 > R2_reject)
+                  continue;
+                const double r = std::sqrt(r2);
                 if (r >= R)
                   continue;
-                const double a = damage::bell_weight(r, R); // eq. 4.41
+                const double q = 1. - r * r / (R * R); // eq. 4.41, as damage::bell_weight
+                const double a = q * q;
                 sum += a;
                 if (j == i)
                   w_self = a;
@@ -187,6 +212,23 @@ namespace fracas
           }
         row.push_back(col.size());
       }
+
+    // Ghost columns transposed (which owned rows hold ghost g), for apply()'s row selection.
+    const unsigned int n_ghosts = ghost_positions.size();
+    ghost_row_start.assign(n_ghosts + 1, 0);
+    for (const unsigned int j : col)
+      if (j >= n_local)
+        ++ghost_row_start[j - n_local + 1];
+    for (unsigned int g = 0; g < n_ghosts; ++g)
+      ghost_row_start[g + 1] += ghost_row_start[g];
+    ghost_rows.resize(ghost_row_start[n_ghosts]);
+    {
+      std::vector<unsigned int> fill(ghost_row_start.begin(), ghost_row_start.end() - 1);
+      for (unsigned int i = 0; i < n_local; ++i)
+        for (unsigned int k = row[i]; k < row[i + 1]; ++k)
+          if (col[k] >= n_local)
+            ghost_rows[fill[col[k] - n_local]++] = i;
+    }
   }
 
   template <int dim>
@@ -235,13 +277,70 @@ namespace fracas
     const std::vector<double> ghosts = exchange(values, n_comp);
     self_weights                     = self;
     shares.assign(std::size_t(n_local) * n_comp, 0.);
-    for (unsigned int i = 0; i < n_local; ++i)
+
+    // Rows to sum: those holding a point whose value is not zero (NaN counts as non-zero, so a
+    // bad value still propagates). Every other share is a sum of exact zeros.
+    const auto nonzero = [n_comp](const double *v) {
+      for (unsigned int c = 0; c < n_comp; ++c)
+        if (v[c] != 0.)
+          return true;
+      return false;
+    };
+    // The rows to sum are kept from call to call: a point is looked at once, the first time its
+    // value is not zero, and then marks the rows that hold it for good. A row marked for a point
+    // whose value is zero again sums zeros, which is still exact; for the softening strains
+    // (never zero again once non-zero) the marked rows are exactly the rows that need summing.
+    const unsigned int n_ghosts = ghost_positions.size();
+    if (point_seen.size() != n_local + n_ghosts)
+      {
+        point_seen.assign(n_local + n_ghosts, 0);
+        row_marked.assign(n_local, 0);
+        marked_rows.clear();
+      }
+    const auto mark = [&](const unsigned int i) {
+      if (!row_marked[i])
+        {
+          row_marked[i] = 1;
+          marked_rows.push_back(i);
+        }
+    };
+    unsigned int active = 0;
+    for (unsigned int j = 0; j < n_local; ++j)
+      if (nonzero(&values[std::size_t(j) * n_comp]))
+        {
+          ++active;
+          if (!point_seen[j])
+            {
+              point_seen[j] = 1;
+              // The pattern is symmetric among owned points (|x_I - x_J| < R both ways), so row
+              // j lists the owned rows that hold j.
+              for (unsigned int k = row[j]; k < row[j + 1]; ++k)
+                if (col[k] < n_local)
+                  mark(col[k]);
+            }
+        }
+    for (unsigned int g = 0; g < n_ghosts; ++g)
+      if (nonzero(&ghosts[std::size_t(g) * n_comp]))
+        {
+          ++active;
+          if (!point_seen[n_local + g])
+            {
+              point_seen[n_local + g] = 1;
+              for (unsigned int t = ghost_row_start[g]; t < ghost_row_start[g + 1]; ++t)
+                mark(ghost_rows[t]);
+            }
+        }
+    last_active = active;
+    last_rows_visited = marked_rows.size();
+
+    for (const unsigned int i : marked_rows)
       for (unsigned int k = row[i]; k < row[i + 1]; ++k)
         {
           const unsigned int j = col[k];
-          const double      *v = j < n_local ? &values[j * n_comp] : &ghosts[(j - n_local) * n_comp];
+          const double      *v = j < n_local ? &values[std::size_t(j) * n_comp] :
+                                               &ghosts[std::size_t(j - n_local) * n_comp];
           for (unsigned int c = 0; c < n_comp; ++c)
-            shares[i * n_comp + c] += weight[k] * v[c]; // eq. 4.45, J != I at step n
+            shares[std::size_t(i) * n_comp + c] += weight[k] * v[c]; // eq. 4.45, J != I at step n
         }
   }
 
@@ -279,6 +378,8 @@ namespace fracas
       for (unsigned int c = 0; c < nc; ++c)
         values[i * nc + c] = (*committed[i])[request.field[c]];
     nonlocal.apply(values, nc, self_weights, shares);
+    ++updates;
+    rows_visited_sum += nonlocal.rows_visited();
     for (unsigned int i = 0; i < committed.size(); ++i)
       {
         std::vector<double> &s = *committed[i];
