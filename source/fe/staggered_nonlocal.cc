@@ -333,12 +333,16 @@ namespace fracas
     last_active = active;
     last_rows_visited = marked_rows.size();
 
+    // A neighbour never seen non-zero is zero now: its term would add +0, so it is skipped
+    // (the sum of the others keeps its order, and its bits).
     for (const unsigned int i : marked_rows)
       for (unsigned int k = row[i]; k < row[i + 1]; ++k)
         {
           const unsigned int j = col[k];
-          const double      *v = j < n_local ? &values[std::size_t(j) * n_comp] :
-                                               &ghosts[std::size_t(j - n_local) * n_comp];
+          if (!point_seen[j])
+            continue;
+          const double *v = j < n_local ? &values[std::size_t(j) * n_comp] :
+                                          &ghosts[std::size_t(j - n_local) * n_comp];
           for (unsigned int c = 0; c < n_comp; ++c)
             shares[std::size_t(i) * n_comp + c] += weight[k] * v[c]; // eq. 4.45, J != I at step n
         }
