@@ -85,7 +85,9 @@ for v in [x for x in args.variants.split(",") if x]:
     desc, sets = VARIANTS[v]
     out = os.path.join(args.out, "%s_%d" % (v, args.cells))
     cmd = [args.fracas, os.path.join(ROOT, "prm", "kalthoff.prm"), "--output-dir", out,
-           "--set", "Output/VTU frames=0", "--set", "Scene/Kalthoff/Cells=%d" % args.cells]
+           "--set", "Output/VTU frames=0", "--set", "Scene/Kalthoff/Cells=%d" % args.cells,
+           # the study is of the rescaled law (the prm's default is staggered nonlocal)
+           "--set", "Material model/Orthotropic damage/Regularization=rescaling"]
     for s in sets:
         cmd += ["--set", s]
     stamp = os.path.join(out, "command.txt")

@@ -16,7 +16,8 @@ with open(os.path.join(here, "reference_25.json")) as f:
     ref = json.load(f)
 
 rc, so, se, out = run(prm_path("prm", "kalthoff.prm"),
-                      sets=["Scene/Kalthoff/Cells=25", "Output/VTU frames=0"])
+                      sets=["Scene/Kalthoff/Cells=25", "Output/VTU frames=0",
+                            "Material model/Orthotropic damage/Regularization=rescaling"])
 check(rc == 0, "kalthoff 25x25 runs (rc=%d) %s" % (rc, se[-400:]))
 s = summary(out)
 m = s["metrics"]
