@@ -58,28 +58,7 @@ namespace fracas
             uo[i] = u_old(c.dofs[i]);
           }
         in.element_size = c.element_size;
-        for (unsigned int q = 0; q < n_q; ++q)
-          {
-            Tensor<2, dim> H1, H0; // grad_X u at n+1 and n
-            const double  *g = &c.grad[q * n_v * dim];
-            for (unsigned int i = 0; i < nd; ++i)
-              for (unsigned int b = 0; b < dim; ++b)
-                {
-                  H1[dof_component[i]][b] += ul[i] * g[dof_vertex[i] * dim + b];
-                  H0[dof_component[i]][b] += uo[i] * g[dof_vertex[i] * dim + b];
-                }
-            const Tensor<2, dim> I     = unit_symmetric_tensor<dim>();
-            in.F[q]                    = I + H1;
-            in.F_mid[q]                = I + 0.5 * (H0 + H1);
-            const double J_mid         = determinant(in.F_mid[q]);
-            in.strain_increment[q]     = symmetrize(Tensor<2, dim>(
-              (H1 - H0) * (std::abs(J_mid) > 0 ? invert(in.F_mid[q]) : I))); // J_mid = 0 fails below
-            in.strain[q]               = symmetrize(H1); // small-strain measure (output only)
-            in.position[q]             = c.center;
-            QuadraturePointState<dim> *p = c.points[q];
-            in.committed[q] = make_array_view(std::as_const(p->committed));
-            in.state[q]     = make_array_view(p->state);
-          }
+        finite_strain_inputs(c, ul, uo, in);
         try
           {
             material->evaluate(in, out);
@@ -95,25 +74,76 @@ namespace fracas
         for (unsigned int q = 0; q < n_q; ++q)
           {
             store_point_results(c, q, in, out, totals);
-            const Tensor<2, dim> P =
-              determinant(in.F[q]) * Tensor<2, dim>(out.stress[q]) * transpose(invert(in.F[q]));
-            const double *g = &c.grad[q * n_v * dim];
-            for (unsigned int i = 0; i < nd; ++i)
-              {
-                const unsigned int v = dof_vertex[i], a = dof_component[i];
-                double             s = 0;
-                for (unsigned int b = 0; b < dim; ++b)
-                  s += P[a][b] * g[v * dim + b];
-                fl[i] += s * c.JxW[q];
-              }
+            add_finite_strain_force(c, q, in, out, fl);
           }
         totals.qp_updates += n_q;
         if (one_point)
           add_hourglass_force(c, ul, fl, totals);
         f.add(c.dofs, fl);
       }
+    throw_collective_failure(failure, time, time_step);
+    f.compress(VectorOperation::add);
+    totals.stored_energy += totals.hourglass_energy;
+    return totals;
+  }
+
+  // ---- pieces shared with assemble_implicit() (source/fe/tangent_assembly.cc) ---------------
+  template <int dim>
+  void SolidProblem<dim>::finite_strain_inputs(const CellCache &c, const std::vector<double> &ul,
+                                               const std::vector<double> &uo,
+                                               MaterialInputs<dim> &in) const
+  {
+    const unsigned int nd = fe.n_dofs_per_cell();
+    for (unsigned int q = 0; q < n_q; ++q)
+      {
+        Tensor<2, dim> H1, H0; // grad_X u at n+1 and n
+        const double  *g = &c.grad[q * n_v * dim];
+        for (unsigned int i = 0; i < nd; ++i)
+          for (unsigned int b = 0; b < dim; ++b)
+            {
+              H1[dof_component[i]][b] += ul[i] * g[dof_vertex[i] * dim + b];
+              H0[dof_component[i]][b] += uo[i] * g[dof_vertex[i] * dim + b];
+            }
+        const Tensor<2, dim> I     = unit_symmetric_tensor<dim>();
+        in.F[q]                    = I + H1;
+        in.F_mid[q]                = I + 0.5 * (H0 + H1);
+        const double J_mid         = determinant(in.F_mid[q]);
+        in.strain_increment[q]     = symmetrize(Tensor<2, dim>(
+          (H1 - H0) * (std::abs(J_mid) > 0 ? invert(in.F_mid[q]) : I))); // J_mid = 0 fails later
+        in.strain[q]               = symmetrize(H1); // small-strain measure (output only)
+        in.position[q]             = c.center;
+        QuadraturePointState<dim> *p = c.points[q];
+        in.committed[q] = make_array_view(std::as_const(p->committed));
+        in.state[q]     = make_array_view(p->state);
+      }
+  }
+
+  template <int dim>
+  void SolidProblem<dim>::add_finite_strain_force(const CellCache &c, const unsigned int q,
+                                                  const MaterialInputs<dim>  &in,
+                                                  const MaterialOutputs<dim> &out,
+                                                  std::vector<double>        &fl) const
+  {
+    const unsigned int   nd = fe.n_dofs_per_cell();
+    const Tensor<2, dim> P =
+      determinant(in.F[q]) * Tensor<2, dim>(out.stress[q]) * transpose(invert(in.F[q]));
+    const double *g = &c.grad[q * n_v * dim];
+    for (unsigned int i = 0; i < nd; ++i)
+      {
+        const unsigned int v = dof_vertex[i], a = dof_component[i];
+        double             s = 0;
+        for (unsigned int b = 0; b < dim; ++b)
+          s += P[a][b] * g[v * dim + b];
+        fl[i] += s * c.JxW[q];
+      }
+  }
+
+  template <int dim>
+  void SolidProblem<dim>::throw_collective_failure(std::string failure, const double time,
+                                                   const double time_step) const
+  {
     // Collective: every rank stops, with the message of the lowest failing rank.
-    const int rank = Utilities::MPI::this_mpi_process(comm);
+    const int rank  = Utilities::MPI::this_mpi_process(comm);
     const int first = Utilities::MPI::min(failure.empty() ? 1 << 30 : rank, comm);
     if (first != 1 << 30)
       {
@@ -124,13 +154,21 @@ namespace fracas
         const unsigned long step = time_step > 0. ? std::lround(time / time_step) : 0;
         throw NumericalFailure(failure, step, time);
       }
-    f.compress(VectorOperation::add);
-    totals.stored_energy += totals.hourglass_energy;
-    return totals;
   }
+
 
   template ForceTotals SolidProblem<2>::internal_force_finite_strain(const VectorType &, const VectorType &,
                                                                      VectorType &, double, double);
   template ForceTotals SolidProblem<3>::internal_force_finite_strain(const VectorType &, const VectorType &,
                                                                      VectorType &, double, double);
+  template void SolidProblem<2>::finite_strain_inputs(const CellCache &, const std::vector<double> &,
+                                                      const std::vector<double> &, MaterialInputs<2> &) const;
+  template void SolidProblem<3>::finite_strain_inputs(const CellCache &, const std::vector<double> &,
+                                                      const std::vector<double> &, MaterialInputs<3> &) const;
+  template void SolidProblem<2>::add_finite_strain_force(const CellCache &, unsigned int, const MaterialInputs<2> &,
+                                                         const MaterialOutputs<2> &, std::vector<double> &) const;
+  template void SolidProblem<3>::add_finite_strain_force(const CellCache &, unsigned int, const MaterialInputs<3> &,
+                                                         const MaterialOutputs<3> &, std::vector<double> &) const;
+  template void SolidProblem<2>::throw_collective_failure(std::string, double, double) const;
+  template void SolidProblem<3>::throw_collective_failure(std::string, double, double) const;
 } // namespace fracas

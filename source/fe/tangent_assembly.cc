@@ -5,12 +5,30 @@
 // plus the hourglass stiffness of one-point quadrature, assembled into a distributed Trilinos
 // matrix with the kinematic constraints eliminated (homogeneous: the unknown is the Newton
 // increment, the prescribed values are set into u by the integrator).
+//
+// Finite strain (issue 6, material->finite_strain(), the corotational decorator): the residual
+// is the force of internal_force_finite_strain() (same per-cell pieces, finite_strain_inputs and
+// add_finite_strain_force: f_I = int P grad_X N_I dV, P = J sigma F^-T), re-evaluated at every
+// iterate from the committed state of the last converged step (u_old = u_n), and the tangent is
+// its exact linearization in u_{n+1}. With dL = dF F^-1 = grad_x du,
+//   dP F^T / J = d sigma + tr(dL) sigma - sigma dL^T
+//              = [d sigma + tr(dL) sigma - sigma dL^T - dL sigma]  +  dL sigma,
+// the first bracket is the material part (the Truesdell rate of the Kirchhoff stress over J,
+// assembled on the current gradients, int grad_x N_I . A . grad_x N_J dv), the last term the
+// geometric (initial-stress) stiffness delta_ac int grad_x N_I . sigma . grad_x N_J dv of
+// include/fracas/fe/geometric_stiffness.h. d sigma / dF is corotational_stress_derivative()
+// (include/fracas/material/corotational.h): the rotated base tangent plus the derivatives of
+// the two polar rotations and of the mid-step B matrix, i.e. consistent with Box 2.1.
 #include <deal.II/base/utilities.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/trilinos_sparsity_pattern.h>
 
+#include <fracas/fe/geometric_stiffness.h>
 #include <fracas/fe/solid_problem.h>
+#include <fracas/material/corotational.h>
+
+#include <sstream>
 
 namespace fracas
 {
@@ -42,6 +60,62 @@ namespace fracas
   }
 
   template <int dim>
+  void SolidProblem<dim>::add_finite_strain_stiffness(const CellCache &c, const unsigned int q,
+                                                      const MaterialInputs<dim>  &in,
+                                                      const MaterialOutputs<dim> &out,
+                                                      FullMatrix<double>         &ke) const
+  {
+    const unsigned int   nd    = fe.n_dofs_per_cell();
+    const Tensor<2, dim> F     = in.F[q];
+    const Tensor<2, dim> Fi    = invert(F);
+    const double         J     = determinant(F);
+    const Tensor<2, dim> sigma = out.stress[q];
+    // d sigma_ab / d F_cd of the corotational update (Box 2.1, consistent).
+    const Tensor<4, dim> D = corotational_stress_derivative<dim>(
+      in.F[q], in.F_mid[q], in.strain_increment[q], out.stress[q], out.tangent[q]);
+    // Material part A_ab,cd = d tau_ab / dL_cd / J - (dL sigma + sigma dL^T)_ab on the current
+    // configuration: dsigma / dL = dsigma / dF . F (dF = dL F).
+    Tensor<4, dim> A;
+    for (unsigned int a = 0; a < dim; ++a)
+      for (unsigned int b = 0; b < dim; ++b)
+        for (unsigned int cc = 0; cc < dim; ++cc)
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              double s = 0;
+              for (unsigned int e = 0; e < dim; ++e)
+                s += D[a][b][cc][e] * F[d][e];
+              s += (cc == d ? sigma[a][b] : 0.) - sigma[a][d] * (b == cc ? 1. : 0.) -
+                   (a == cc ? sigma[d][b] : 0.);
+              A[a][b][cc][d] = s;
+            }
+    // Current gradients grad_x N = F^-T grad_X N and volume dv = J dV.
+    const double *g = &c.grad[q * n_v * dim];
+    std::vector<Tensor<1, dim>> gX(n_v), gx(n_v);
+    for (unsigned int v = 0; v < n_v; ++v)
+      {
+        for (unsigned int b = 0; b < dim; ++b)
+          gX[v][b] = g[v * dim + b];
+        gx[v] = transpose(Fi) * gX[v];
+      }
+    const double dv = J * c.JxW[q];
+    for (unsigned int i = 0; i < nd; ++i)
+      {
+        const unsigned int vi = dof_vertex[i], a = dof_component[i];
+        for (unsigned int j = 0; j < nd; ++j)
+          {
+            const unsigned int vj = dof_vertex[j], cc = dof_component[j];
+            double             s  = 0;
+            for (unsigned int b = 0; b < dim; ++b)
+              for (unsigned int d = 0; d < dim; ++d)
+                s += gx[vi][b] * A[a][b][cc][d] * gx[vj][d];
+            ke(i, j) += s * dv;
+          }
+      }
+    // Geometric (initial-stress) part, the dL sigma term.
+    add_geometric_stiffness<dim>(gX, F, out.stress[q], c.JxW[q], dof_vertex, dof_component, ke);
+  }
+
+  template <int dim>
   ForceTotals SolidProblem<dim>::assemble_implicit(const VectorType &u, const VectorType &u_old,
                                                    VectorType &f, TrilinosWrappers::SparseMatrix *K,
                                                    const double time, const double time_step,
@@ -60,6 +134,8 @@ namespace fracas
     f                      = 0.;
     if (K)
       *K = 0.;
+    const bool  finite = material->finite_strain();
+    std::string failure;
 
     // K^e += sum_q g_I,b C_abcd g_J,d JxW_q for one point's tangent C.
     const auto add_material_stiffness = [&](const CellCache &c, const unsigned int q,
@@ -112,6 +188,34 @@ namespace fracas
             uo[i] = u_old(c.dofs[i]);
           }
         in.element_size = c.element_size;
+        if (finite)
+          {
+            // Finite strain: exactly the kinematics and force of internal_force_finite_strain().
+            finite_strain_inputs(c, ul, uo, in);
+            try
+              {
+                material->evaluate(in, out);
+              }
+            catch (const NumericalFailure &e)
+              {
+                std::ostringstream where;
+                where << e.what() << " [cell centred at (" << c.center << ")]";
+                failure = where.str();
+                break;
+              }
+            std::fill(fl.begin(), fl.end(), 0.);
+            if (K)
+              ke = 0.;
+            for (unsigned int q = 0; q < n_q; ++q)
+              {
+                store_point_results(c, q, in, out, totals);
+                add_finite_strain_force(c, q, in, out, fl);
+                if (K)
+                  add_finite_strain_stiffness(c, q, in, out, ke);
+              }
+          }
+        else
+          {
         small_strain_inputs(c, ul, uo, in); // small strain, exactly as internal_force()
         material->evaluate(in, out);
         std::fill(fl.begin(), fl.end(), 0.);
@@ -131,11 +235,8 @@ namespace fracas
               }
             if (K)
               add_material_stiffness(c, q, out.tangent[q], 1.);
-            // GEOMETRIC STIFFNESS (finite-strain / corotational kinematics, lead): when
-            // internal_force() gains its finite-strain path, add here the initial-stress term
-            //   K_geo(Ia,Jc) = delta_ac sum_q g_I,b sigma_bd g_J,d JxW_q
-            // and build eps from the same kinematics as internal_force().
           }
+          } // GEOMETRIC STIFFNESS: the finite-strain branch above (add_finite_strain_stiffness)
         totals.qp_updates += n_q;
         if (one_point)
           {
@@ -147,6 +248,7 @@ namespace fracas
         if (K)
           implicit_constraints.distribute_local_to_global(ke, c.dofs, *K);
       }
+    throw_collective_failure(failure, time, time_step); // finite strain: an inverted point
     f.compress(VectorOperation::add);
     if (K)
       K->compress(VectorOperation::add);

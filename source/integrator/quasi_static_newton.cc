@@ -15,7 +15,9 @@
 // backtracking line search on the residual norm, until
 //   |r|_free <= Residual tolerance * max(|f_int|_constrained, |f_ext|) + Absolute tolerance.
 // Every iterate re-evaluates the points from their committed state (path independent within
-// the step). A step that does not converge (iteration limit, non-finite residual, a material
+// the step). With corotational kinematics (Finite elements/Kinematics = corotational) the
+// mid-step strain increment is taken between the last converged u_n and the iterate u^k, so
+// each iterate redoes the whole Box 2.1 update of the step from the committed state. A step that does not converge (iteration limit, non-finite residual, a material
 // failure, a linear solver failure) is cut back (halved) and retried; fast steps grow the step
 // again. Below the Minimum step the run stops with NumericalFailure (exit 3) after writing the
 // last converged state (history row and VTU frame).
@@ -36,6 +38,7 @@
 #include <fracas/fe/solid_problem.h>
 #include <fracas/fe/staggered_nonlocal.h>
 #include <fracas/integrator/interface.h>
+#include <fracas/material/corotational.h>
 #include <fracas/output/history_writer.h>
 
 #include <chrono>
@@ -132,15 +135,14 @@ namespace fracas
       if (end_time == 0.)
         end_time = scene.default_end_time();
       require(end_time > 0., base + "End time", "must be positive (this scene has no default)");
-      // The residual and tangent here are assembled with small-strain kinematics only; the
-      // corotational path (current-configuration force, geometric stiffness of
-      // include/fracas/fe/geometric_stiffness.h) is not wired into this integrator yet, and a
-      // Newton run on it would converge to a wrong equilibrium. Refuse it instead.
-      if (P.material->finite_strain())
-        throw InputError("Finite elements/Kinematics",
-                         "the quasi-static newton integrator does not support finite-strain "
-                         "(corotational) materials yet; use 'explicit central difference' with "
-                         "mass damping (dynamic relaxation) for static finite-strain problems");
+      // Finite strain (issue 6): SolidProblem::assemble_implicit assembles the corotational
+      // residual (current configuration) and its consistent tangent (material part + geometric
+      // stiffness) from corotational_stress_derivative(), which linearizes the corotational
+      // decorator's Box 2.1 update; another finite-strain material would need its own.
+      if (P.material->finite_strain() && !dynamic_cast<const Corotational<dim> *>(P.material.get()))
+        throw InputError("Material model/Model name",
+                         "the quasi-static newton integrator linearizes only the 'corotational' "
+                         "finite-strain material");
     }
 
     void run(SolidProblem<dim> &P, const MeshScene<dim> &scene, const OutputOptions &output,

@@ -3,6 +3,7 @@
 #include <fracas/core/input_error.h>
 #include <fracas/material/corotational.h>
 
+#include <algorithm>
 #include <string>
 
 namespace fracas
@@ -191,10 +192,60 @@ namespace fracas
     return symmetrize(Tensor<2, dim>((F_n1 - F_n) * invert(F_h)));
   }
 
+  template <int dim>
+  Tensor<4, dim> corotational_stress_derivative(const Tensor<2, dim>          &F1,
+                                                const Tensor<2, dim>          &Fh,
+                                                const SymmetricTensor<2, dim> &de,
+                                                const SymmetricTensor<2, dim> &sigma,
+                                                const SymmetricTensor<4, dim> &C)
+  {
+    const Tensor<2, dim> R1  = polar_decomposition<dim>(F1).R;
+    const Tensor<2, dim> Rh  = polar_decomposition<dim>(Fh).R;
+    const Tensor<2, dim> Fhi = invert(Fh);
+    const Tensor<2, dim> dH  = 2. * (F1 - Fh);
+    const Tensor<2, dim> sR  = transpose(R1) * Tensor<2, dim>(sigma) * R1;
+    const Tensor<2, dim> de_ = de;
+    // Central differences of the polar rotation, step relative to |F|.
+    const auto dR = [](const Tensor<2, dim> &F, const Tensor<2, dim> &E) {
+      const double h = 1e-6 * std::max(1., F.norm());
+      return Tensor<2, dim>((polar_decomposition<dim>(F + h * E).R -
+                             polar_decomposition<dim>(F - h * E).R) / (2. * h));
+    };
+    Tensor<4, dim> D;
+    for (unsigned int c = 0; c < dim; ++c)
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          Tensor<2, dim> E;
+          E[c][d]                       = 1.;
+          const Tensor<2, dim> dR1      = dR(F1, E);
+          const Tensor<2, dim> dRh      = dR(Fh, 0.5 * E);
+          const Tensor<2, dim> d_de     = E * Fhi - dH * Fhi * (0.5 * E) * Fhi;
+          const Tensor<2, dim> d_de_sym = 0.5 * (d_de + transpose(d_de));
+          const Tensor<2, dim> d_eR     = transpose(Rh) * d_de_sym * Rh +
+                                      transpose(dRh) * de_ * Rh + transpose(Rh) * de_ * dRh;
+          const SymmetricTensor<2, dim> d_eR_global =
+            symmetrize(Tensor<2, dim>(R1 * d_eR * transpose(R1)));
+          const Tensor<2, dim> ds = dR1 * sR * transpose(R1) + R1 * sR * transpose(dR1) +
+                                    Tensor<2, dim>(C * d_eR_global);
+          for (unsigned int a = 0; a < dim; ++a)
+            for (unsigned int b = 0; b < dim; ++b)
+              D[a][b][c][d] = ds[a][b];
+        }
+    return D;
+  }
+
   template class Corotational<2>;
   template class Corotational<3>;
   template SymmetricTensor<2, 2> midpoint_strain_increment<2>(const Tensor<2, 2> &, const Tensor<2, 2> &);
   template SymmetricTensor<2, 3> midpoint_strain_increment<3>(const Tensor<2, 3> &, const Tensor<2, 3> &);
+  template Tensor<4, 2> corotational_stress_derivative<2>(const Tensor<2, 2> &, const Tensor<2, 2> &,
+                                                          const SymmetricTensor<2, 2> &,
+                                                          const SymmetricTensor<2, 2> &,
+                                                          const SymmetricTensor<4, 2> &);
+  template Tensor<4, 3> corotational_stress_derivative<3>(const Tensor<2, 3> &, const Tensor<2, 3> &,
+                                                          const SymmetricTensor<2, 3> &,
+                                                          const SymmetricTensor<2, 3> &,
+                                                          const SymmetricTensor<4, 3> &);
 } // namespace fracas
 
 FRACAS_REGISTER_MATERIAL(fracas::Corotational, "corotational",

@@ -6,3 +6,7 @@ fracas_add_script_test(corotational_fracas_runs ${CMAKE_CURRENT_SOURCE_DIR}/frac
 add_executable(corotational_fracas_core ${CMAKE_SOURCE_DIR}/source/app/main.cc)
 target_link_libraries(corotational_fracas_core fracas_core)
 deal_ii_setup_target(corotational_fracas_core)
+# Newton with corotational kinematics (issue 6): the finite-strain residual of assemble_implicit
+# is the explicit force; its tangent matches central differences of it on a stressed mesh.
+fracas_add_unit_test(corotational_tangent tangent.cc)
+fracas_add_script_test(corotational_newton_runs ${CMAKE_CURRENT_SOURCE_DIR}/newton_runs.py "regression;fast")

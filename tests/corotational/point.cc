@@ -424,6 +424,16 @@ BOOST_AUTO_TEST_CASE(small_strain_limit)
       ratio.push_back(rel / h);
     }
   BOOST_TEST(std::abs(ratio[1] / ratio[0] - 1.) < 0.05); // first order: c is constant
+  // The measured scaling (issue 6, item 3 of the third session): the difference falls
+  // linearly with |grad u| (0.48 |grad u| at 1e-4 and 1e-6; at 1e-8 the round-off of
+  // F = I + H adds to it) and is below 1e-8 relative only at |grad u| = 1e-8: the issue's
+  // "1e-8 at strains of 1e-6" would need c = 0.01, which no consistent finite-strain
+  // formulation gives (see results/corotational.md).
+  BOOST_TEST(ratio[0] > 0.3);
+  BOOST_TEST(ratio[0] < 0.7);
+  BOOST_TEST(ratio[1] * 1e-6 > 1e-7); // at strains of 1e-6 the difference is 5e-7 > 1e-8
+  BOOST_TEST(ratio[2] * 1e-8 < 1e-8); // below 1e-8 at |grad u| = 1e-8
+  BOOST_TEST(std::abs(ratio[2] / ratio[0] - 1.) < 0.3);
 }
 
 BOOST_AUTO_TEST_CASE(singular_and_inverted_F)

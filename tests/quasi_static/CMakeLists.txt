@@ -3,8 +3,8 @@
 fracas_add_script_test(regression_quasi_static_patch ${CMAKE_CURRENT_SOURCE_DIR}/patch.py "regression;fast")
 fracas_add_script_test(regression_quasi_static_softening_bar ${CMAKE_CURRENT_SOURCE_DIR}/softening_bar.py "regression;fast")
 fracas_add_script_test(mpi_quasi_static ${CMAKE_CURRENT_SOURCE_DIR}/mpi_equality.py "mpi;fast")
-# Newton has no finite-strain residual or geometric stiffness yet: a corotational run is refused
-# before any output, naming the parameter, with exit status 2.
-add_test(NAME input_quasi_static_refuses_corotational
-  COMMAND sh -c "rm -rf ${CMAKE_CURRENT_BINARY_DIR}/corot_out; out=$($<TARGET_FILE:fracas> ${CMAKE_CURRENT_SOURCE_DIR}/patch.prm --output-dir ${CMAKE_CURRENT_BINARY_DIR}/corot_out --set 'Finite elements/Kinematics=corotational' 2>&1); rc=$?; echo \"$out\"; echo rc=$rc; test $rc -eq 2 && echo \"$out\" | grep -q 'Finite elements/Kinematics' && test ! -e ${CMAKE_CURRENT_BINARY_DIR}/corot_out/history.csv")
-set_tests_properties(input_quasi_static_refuses_corotational PROPERTIES LABELS "input;fast")
+# Newton with corotational kinematics (issue 6; it used to be refused): the patch test runs
+# to the end with exit 0 (the Newton checks proper are in tests/corotational/newton_runs.py).
+add_test(NAME quasi_static_accepts_corotational
+  COMMAND sh -c "rm -rf ${CMAKE_CURRENT_BINARY_DIR}/corot_out; out=$($<TARGET_FILE:fracas> ${CMAKE_CURRENT_SOURCE_DIR}/patch.prm --output-dir ${CMAKE_CURRENT_BINARY_DIR}/corot_out --set 'Finite elements/Kinematics=corotational' 2>&1); rc=$?; echo \"$out\" | tail -5; echo rc=$rc; test $rc -eq 0 && grep -q '\"status\": *\"ok\"' ${CMAKE_CURRENT_BINARY_DIR}/corot_out/summary.json")
+set_tests_properties(quasi_static_accepts_corotational PROPERTIES LABELS "input;fast")

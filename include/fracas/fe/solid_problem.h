@@ -11,6 +11,7 @@
 #include <deal.II/distributed/tria.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_system.h>
+#include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
@@ -247,6 +248,24 @@ namespace fracas
     /** One-point cells: Flanagan-Belytschko hourglass forces into fl, energy into t. */
     void add_hourglass_force(const CellCache &c, const std::vector<double> &ul,
                              std::vector<double> &fl, ForceTotals &t) const;
+    // ---- finite strain (issue 6), shared by internal_force_finite_strain() and the
+    // finite-strain branch of assemble_implicit(); defined in source/fe/finite_strain_force.cc.
+    /** F_{n+1}, F_{n+1/2}, the mid-step increment sym(grad_X (u_{n+1} - u_n) F_{n+1/2}^-1)
+        (seed Box 2.1 steps 1, 3), sym(grad_X u) as output strain, position and state views. */
+    void finite_strain_inputs(const CellCache &c, const std::vector<double> &ul,
+                              const std::vector<double> &uo, MaterialInputs<dim> &in) const;
+    /** fl_I += int J sigma F^-T grad_X N_I dV of point q (current-configuration force). */
+    void add_finite_strain_force(const CellCache &c, unsigned int q, const MaterialInputs<dim> &in,
+                                 const MaterialOutputs<dim> &out, std::vector<double> &fl) const;
+    /** Collective: if any rank's failure is not empty, every rank throws NumericalFailure with
+        the message of the lowest failing rank. */
+    void throw_collective_failure(std::string failure, double time, double time_step) const;
+    /** ke += the consistent finite-strain tangent of point q (material part on the current
+        configuration + geometric stiffness); defined in source/fe/tangent_assembly.cc. */
+    void add_finite_strain_stiffness(const CellCache &c, unsigned int q,
+                                     const MaterialInputs<dim> &in, const MaterialOutputs<dim> &out,
+                                     dealii::FullMatrix<double> &ke) const;
+    // ---- end finite strain (issue 6)
     void setup_cells();
     void setup_constraints();
     void setup_traction();

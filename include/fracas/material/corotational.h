@@ -78,4 +78,25 @@ namespace fracas
   template <int dim>
   dealii::SymmetricTensor<2, dim> midpoint_strain_increment(const dealii::Tensor<2, dim> &F_n,
                                                             const dealii::Tensor<2, dim> &F_n1);
+
+  /** The consistent linearization of Corotational::evaluate for the Newton integrator:
+      D_abcd = d sigma_ab / d F_cd, F = F_{n+1}, at fixed F_n (so F_{n+1/2} = (F_n + F_{n+1})/2
+      moves by half of dF) and fixed committed state. Inputs are those of one point of
+      evaluate(): F_{n+1}, F_{n+1/2}, the step-3 increment Delta eps = sym(Delta H F_{n+1/2}^-1)
+      (Delta H = 2 (F_{n+1} - F_{n+1/2})), and its outputs: sigma_{n+1} and the rotated base
+      tangent C = R R R R : C^R (need_tangent). With sigma^R = R^T sigma R and, for a direction
+      dF,
+        d(Delta eps)  = sym(dF Fh^-1 - Delta H Fh^-1 (dF / 2) Fh^-1)
+        d(eps^R)      = R_h^T d(Delta eps) R_h + dR_h^T Delta eps R_h + R_h^T Delta eps dR_h
+        d sigma       = dR sigma^R R^T + R sigma^R dR^T + C : (R d(eps^R) R^T)
+      exactly (C^R = d sigma^R / d eps^R the base model's consistent tangent), with the
+      derivatives dR, dR_h of the polar rotations of F_{n+1} and F_{n+1/2} by central
+      differences of polar_decomposition (relative step 1e-6; R is smooth in F for det F > 0,
+      so the truncation error is ~1e-12). */
+  template <int dim>
+  dealii::Tensor<4, dim> corotational_stress_derivative(const dealii::Tensor<2, dim>          &F_n1,
+                                                        const dealii::Tensor<2, dim>          &F_mid,
+                                                        const dealii::SymmetricTensor<2, dim> &strain_increment,
+                                                        const dealii::SymmetricTensor<2, dim> &sigma,
+                                                        const dealii::SymmetricTensor<4, dim> &C_rotated);
 } // namespace fracas
