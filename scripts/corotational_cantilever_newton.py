@@ -29,6 +29,8 @@ FRACAS = os.path.abspath(next((a for a in sys.argv[1:] if not a.startswith("--")
                               os.path.join(ROOT, "build", "fracas")))
 REUSE = "--reuse" in sys.argv
 NO_DR = "--no-dr" in sys.argv
+REUSE_DR = "--reuse-dr" in sys.argv  # rerun the Newton cases, tabulate the DR run made before
+REPEATS = 3  # each Newton pair is run this often; the fastest repeat gives the times
 OUT = os.path.join(ROOT, "output", "corotational_newton")
 NEWTON = os.path.join(ROOT, "prm", "corotational_cantilever_newton.prm")
 DR = os.path.join(ROOT, "prm", "corotational_cantilever.prm")
@@ -37,13 +39,13 @@ EI = E * h ** 3 / 12.0
 CSV = os.path.join(ROOT, "results", "corotational.csv")
 
 
-def run(tag, prm, sets):
+def run(tag, prm, sets, reuse=False):
     out = os.path.join(OUT, tag)
     cmd = [FRACAS, prm, "--output-dir", out]
     for s in sets:
         cmd += ["--set", s]
     t0 = time.time()
-    if not (REUSE and os.path.exists(os.path.join(out, "summary.json"))):
+    if not ((REUSE or reuse) and os.path.exists(os.path.join(out, "summary.json"))):
         p = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
         if p.returncode != 0:
             raise SystemExit("%s failed (%d): %s" % (tag, p.returncode, p.stderr[-1000:]))
@@ -55,9 +57,9 @@ def run(tag, prm, sets):
     return s, rows, wall
 
 
-def newton_case(alpha, kinematics):
+def newton_case(alpha, kinematics, repeat=0):
     P = alpha * EI / L ** 2
-    tag = "newton_%s_%g" % (kinematics.replace(" ", "_"), alpha)
+    tag = "newton_%s_%g" % (kinematics.replace(" ", "_"), alpha) + ("_r%d" % repeat if repeat else "")
     s, rows, wall = run(tag, NEWTON, ["Boundary conditions/Traction=right: 0, %.12g" % (-P / h),
                                       "Finite elements/Kinematics=" + kinematics])
     t = s.get("timers", {})
@@ -66,7 +68,11 @@ def newton_case(alpha, kinematics):
                max_iterations=s["max_newton_iterations_in_a_step"],
                wall=s.get("wall_s", wall), wall_total=s.get("wall_time_s", wall),
                assembly=t.get("assemble tangent", float("nan")) + t.get("residual", 0.),
-               solve=t.get("linear solve", float("nan")))
+               solve=t.get("linear solve", float("nan")), qp_updates=s["qp_updates"],
+               solves=s["linear_solves"])
+    # Every evaluation assembles the tangent (no line search): steps + iterations evaluations.
+    res["evaluations"] = res["qp_updates"] / (160 * 8 * 4)
+    res["per_evaluation"] = res["assembly"] / res["evaluations"]
     print("%-34s delta/L = %.6f  steps %d  iterations %d (max %d)  wall %.2f s (run %.2f s)  assembly %.2f s  solve %.2f s"
           % (tag, res["deflection"], res["steps"], res["iterations"], res["max_iterations"], res["wall"], res["wall_total"],
              res["assembly"], res["solve"]), flush=True)
@@ -78,15 +84,34 @@ def main():
     ref = {a: elastica(a)[0] for a in (1, 2, 5)}
     results = []
     for alpha in (1, 2, 5):
-        c = newton_case(alpha, "corotational")
-        s = newton_case(alpha, "small strain")
+        pairs = [(newton_case(alpha, "corotational", r), newton_case(alpha, "small strain", r))
+                 for r in range(REPEATS)]
+        # Same answer every repeat; the times of the least disturbed (fastest) repeat.
+        c = dict(min(pairs, key=lambda p: p[0]["wall"])[0])
+        s = dict(min(pairs, key=lambda p: p[1]["wall"])[1])
+        for key in ("wall", "wall_total", "per_evaluation"):
+            c[key + "_range"] = (min(p[0][key] for p in pairs), max(p[0][key] for p in pairs))
+            s[key + "_range"] = (min(p[1][key] for p in pairs), max(p[1][key] for p in pairs))
+            c[key] = c[key + "_range"][0]
+            s[key] = s[key + "_range"][0]
         results.append((c, s))
+    # Load-step sensitivity (the hypoelastic mid-point update integrates along the load path):
+    # alpha = 5 in 5, 10 (above) and 20 equal steps.
+    steps_study = []
+    for n in (5, 20):
+        P = 5 * EI / L ** 2
+        s, rows, wall = run("newton_corotational_5_steps%d" % n, NEWTON, [
+            "Boundary conditions/Traction=right: 0, %.12g" % (-P / h),
+            "Time integrator/Quasi-static newton/Initial step=%g" % (1. / n),
+            "Time integrator/Quasi-static newton/Maximum step=%g" % (1. / n)])
+        steps_study.append((n, -float(rows[-1]["tip_uy"]) / L, s["steps"], s["newton_iterations"],
+                            s["max_newton_iterations_in_a_step"], s["cutbacks"]))
     dr = None
     if not NO_DR:
         P = EI / L ** 2
         s, rows, wall = run("dr_corotational_1", DR, [
             "Scene/Box/Cells=160, 8", "Boundary conditions/Traction=right: 0, %.12g" % (-P / h),
-            "Time integrator/Explicit central difference/Energy error limit=1e3"])
+            "Time integrator/Explicit central difference/Energy error limit=1e3"], reuse=REUSE_DR)
         dr = dict(deflection=-float(rows[-1]["tip_uy"]) / L, wall=s.get("wall_time_s", wall), steps=s["steps"])
         print("dynamic relaxation alpha = 1: delta/L = %.6f  steps %d  wall %.1f s"
               % (dr["deflection"], dr["steps"], dr["wall"]), flush=True)
@@ -109,14 +134,27 @@ def main():
 
     print()
     print("| PL²/EI | elastica δ/L | Newton corotational | rel. error | steps | iterations (max/step) "
-          "| Newton small strain | rel. error | iterations | wall corot / small | assembly corot / small |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|")
+          "| Newton small strain | rel. error | iterations | wall corot / small | evaluations corot / small "
+          "| assembly time per evaluation corot / small |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for c, s in results:
         a = c["alpha"]
-        print("| %g | %.5f | %.5f | %+.3f %% | %d | %d (%d) | %.5f | %+.1f %% | %d | %.2f | %.2f |"
+        print("| %g | %.5f | %.5f | %+.3f %% | %d | %d (%d) | %.5f | %+.1f %% | %d | %.2f | %d / %d | %.1f ms / %.2f ms = %.1f |"
               % (a, ref[a], c["deflection"], 100 * (c["deflection"] / ref[a] - 1), c["steps"], c["iterations"],
                  c["max_iterations"], s["deflection"], 100 * (s["deflection"] / ref[a] - 1), s["iterations"],
-                 c["wall"] / s["wall"], c["assembly"] / s["assembly"]))
+                 c["wall"] / s["wall"], c["evaluations"], s["evaluations"], 1e3 * c["per_evaluation"],
+                 1e3 * s["per_evaluation"], c["per_evaluation"] / s["per_evaluation"]))
+    print()
+    c5 = results[2][0]
+    for n, d, st, it, mx, cb in sorted(steps_study + [(10, c5["deflection"], c5["steps"], c5["iterations"],
+                                                       c5["max_iterations"], 0)]):
+        print("alpha = 5, %2d load steps: delta/L = %.6f (vs elastica %+.3f %%), %d steps, %d iterations "
+              "(max %d), %d cut-backs" % (n, d, 100 * (d / ref[5] - 1), st, it, mx, cb))
+    print()
+    for c, s in results:
+        print("alpha = %g, %d repeats: Newton corotational wall %.2f-%.2f s, small strain %.2f-%.2f s; per evaluation "
+              "%.1f-%.1f ms vs %.2f-%.2f ms" % ((c["alpha"], REPEATS) + c["wall_range"] + s["wall_range"] +
+                                                tuple(1e3 * x for x in c["per_evaluation_range"] + s["per_evaluation_range"])))
     if dr:
         c = results[0][0]
         print()
