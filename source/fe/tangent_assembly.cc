@@ -216,27 +216,27 @@ namespace fracas
           }
         else
           {
-        small_strain_inputs(c, ul, uo, in); // small strain, exactly as internal_force()
-        material->evaluate(in, out);
-        std::fill(fl.begin(), fl.end(), 0.);
-        if (K)
-          ke = 0.;
-        for (unsigned int q = 0; q < n_q; ++q)
-          {
-            store_point_results(c, q, in, out, totals);
-            const double *g = &c.grad[q * n_v * dim];
-            for (unsigned int i = 0; i < nd; ++i)
-              {
-                const unsigned int v = dof_vertex[i], a = dof_component[i];
-                double             s = 0;
-                for (unsigned int b = 0; b < dim; ++b)
-                  s += out.stress[q][a][b] * g[v * dim + b];
-                fl[i] += s * c.JxW[q];
-              }
+            small_strain_inputs(c, ul, uo, in); // small strain, exactly as internal_force()
+            material->evaluate(in, out);
+            std::fill(fl.begin(), fl.end(), 0.);
             if (K)
-              add_material_stiffness(c, q, out.tangent[q], 1.);
-          }
-          } // GEOMETRIC STIFFNESS: the finite-strain branch above (add_finite_strain_stiffness)
+              ke = 0.;
+            for (unsigned int q = 0; q < n_q; ++q)
+              {
+                store_point_results(c, q, in, out, totals);
+                const double *g = &c.grad[q * n_v * dim];
+                for (unsigned int i = 0; i < nd; ++i)
+                  {
+                    const unsigned int v = dof_vertex[i], a = dof_component[i];
+                    double             s = 0;
+                    for (unsigned int b = 0; b < dim; ++b)
+                      s += out.stress[q][a][b] * g[v * dim + b];
+                    fl[i] += s * c.JxW[q];
+                  }
+                if (K)
+                  add_material_stiffness(c, q, out.tangent[q], 1.);
+              }
+          } // small strain; the geometric stiffness is in the finite-strain branch above
         totals.qp_updates += n_q;
         if (one_point)
           {

@@ -4,7 +4,8 @@ coarse 40 x 2 mesh (PL^2/EI = 2, tip rotation about 50 deg):
 (a) Newton reproduces the dynamic-relaxation answer (explicit central differences with mass
     damping, prm/corotational_cantilever.prm) on the same mesh;
 (b) Newton converges quadratically: the residual sequence of one load step;
-(c) small strain on the same mesh is far off (the contrast; linear PL^3/3EI).
+(c) small strain on the same mesh is far off (the contrast; linear PL^3/3EI);
+(d) 1 and 2 MPI ranks give the same answer.
 The tangent itself is checked against central differences in tests/corotational/tangent.cc."""
 import math
 import os
@@ -70,6 +71,14 @@ check(max(C1, C2) / min(C1, C2) < 3 and max(C1, C2) < 1e4, "r_{k+1} = C r_k^2 wi
 check(p > 1.7, "observed order of the last iteration about 2 (%.2f)" % p)
 check(seq[-1] < 1e-12, "converged to 1e-12 relative")
 check(len(seq) <= 10, "within 9 iterations from rest (%d)" % (len(seq) - 1))
+
+# (d) 1 vs 2 ranks: the same equilibrium (ghosted finite-strain kinematics, collective failure).
+rc, out, err, d = run(NEWTON, [mesh, traction], out=os.path.join(SCRATCH, "newton_np2"), ranks=2)
+check(rc == 0, "Newton corotational on 2 ranks: exit 0 (got %d) %s" % (rc, err.strip()[-300:]))
+_, h = history(d)
+rel2 = abs(-h["tip_uy"][-1] - newton) / newton
+print("2 ranks: tip deflection %.15f (1 rank %.15f), relative difference %.1e" % (-h["tip_uy"][-1], newton, rel2))
+check(rel2 < 1e-10, "1 and 2 ranks agree (%.1e)" % rel2)
 
 # (c) Contrast: small strain on the same mesh.
 rc, out, err, d = run(NEWTON, [mesh, traction, "Finite elements/Kinematics=small strain"],
