@@ -7,6 +7,7 @@
 
 #include <Eigen/SVD>
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -120,6 +121,31 @@ namespace fracas
         }
       };
 
+      /** Progress line per LM iteration (so that a run cut short still tells something). */
+      struct ProgressLog : public ceres::IterationCallback
+      {
+        std::ostream                         *out;
+        unsigned int                          step;
+        const std::vector<std::string>       *names;
+        const std::vector<double>            *x;
+        const unsigned int                   *simulations;
+        std::chrono::steady_clock::time_point t0;
+        ceres::CallbackReturnType operator()(const ceres::IterationSummary &s) override
+        {
+          if (out)
+            {
+              *out << "step " << step << " iteration " << s.iteration << " f " << s.cost << " |g| "
+                   << s.gradient_max_norm << (s.step_is_successful ? "" : " (rejected)") << " evaluations "
+                   << *simulations << " wall "
+                   << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s:";
+              for (unsigned int k = 0; k < names->size(); ++k)
+                *out << ' ' << (*names)[k] << '=' << (*x)[k];
+              *out << std::endl;
+            }
+          return ceres::SOLVER_CONTINUE;
+        }
+      };
+
       double half_norm2(const std::vector<double> &r)
       {
         double f = 0;
@@ -178,7 +204,8 @@ namespace fracas
     std::array<double, Parameters::n_constants> standard_errors(const Parameters &theta, const IntegratorSettings &settings,
                                                                 const std::vector<DatabaseEntry> &db,
                                                                 const std::vector<unsigned int> &free,
-                                                                const double relative_step, double *smallest_sv)
+                                                                const double relative_step, double *smallest_sv,
+                                                                std::vector<std::vector<double>> *correlation)
     {
       std::array<double, Parameters::n_constants> se;
       se.fill(std::numeric_limits<double>::quiet_NaN());
@@ -217,6 +244,13 @@ namespace fracas
       Eigen::MatrixXd cov = s2 * JTJ.inverse();
       for (unsigned int k = 0; k < keep.size(); ++k)
         se[free[keep[k]]] = std::sqrt(std::max(cov(k, k), 0.));
+      if (correlation)
+        {
+          correlation->assign(P, std::vector<double>(P, std::numeric_limits<double>::quiet_NaN()));
+          for (unsigned int a = 0; a < keep.size(); ++a)
+            for (unsigned int b = 0; b < keep.size(); ++b)
+              (*correlation)[keep[a]][keep[b]] = cov(a, b) / std::sqrt(std::max(cov(a, a) * cov(b, b), 1e-300));
+        }
       return se;
     }
 
@@ -278,6 +312,15 @@ namespace fracas
           CostStop stop;
           stop.c1 = options.c1;
           so.callbacks.push_back(&stop);
+          ProgressLog progress;
+          progress.out         = options.log;
+          progress.step        = rep.cost_per_step.size() + 1;
+          progress.names       = &step.free;
+          progress.x           = &x;
+          progress.simulations = &rep.simulations;
+          progress.t0          = std::chrono::steady_clock::now();
+          so.update_state_every_iteration = true; // x is current in the progress callback
+          so.callbacks.push_back(&progress);
           ceres::Solver::Summary summary;
           // The functor reads rep.calibrated for the fixed constants; x holds the free ones.
           ceres::Solve(so, &problem, &summary);
@@ -285,13 +328,19 @@ namespace fracas
             rep.calibrated[free[k]] = x[k];
           rep.iterations += summary.iterations.size();
           rep.cost_per_step.push_back(summary.final_cost);
+          rep.hit_iteration_cap.push_back(summary.termination_type == ceres::NO_CONVERGENCE);
           std::ostringstream o;
           o << "step " << rep.cost_per_step.size() << " (";
           for (unsigned int k = 0; k < step.free.size(); ++k)
             o << (k ? " " : "") << step.free[k];
           o << "): f " << summary.initial_cost << " -> " << summary.final_cost << ", " << summary.iterations.size()
-            << " iterations, " << summary.message;
+            << " iterations, " << summary.message
+            << (rep.hit_iteration_cap.back() ? " [ITERATION CAP HIT: not converged]" : "") << "; result:";
+          for (unsigned int k = 0; k < free.size(); ++k)
+            o << ' ' << step.free[k] << '=' << x[k];
           rep.step_summaries.push_back(o.str());
+          if (options.log)
+            *options.log << o.str() << std::endl;
         }
       residuals(rep.calibrated, settings, db, "training", r);
       rep.f_final = half_norm2(r);

@@ -1,4 +1,5 @@
-// dm_identifiability OUTPUT_DIR [--quick]: the identifiability study of issue #10.
+// dm_identifiability OUTPUT_DIR [--quick] [--stol S] [--max-iterations N] [--steps N] [--every N]
+//                    [--check-fd]: the identifiability study of issue #10.
 // 1. A synthetic extended digital database from Case 12b (Table 3.3, lambda_c = 0.113): drained
 //    CTC, undrained TC/TE and true triaxial tests (training) plus drained/undrained/simple-shear
 //    verification tests, with 2 % noise (multiplicative on q and p, 2 % of the change e - e0 on
@@ -6,9 +7,14 @@
 // 2. A perturbed start (±20 % on every calibrated constant, fixed seed), the multi-step bounded LM
 //    calibration, standard errors from J^T W J for all 15 constants.
 // 3. OUTPUT_DIR/dafalias_manzari.csv (parameter,true,start,calibrated,std_error), a fits CSV for the
-//    plots and a summary text.
+//    plots, the correlation matrix of (J^T W J)^-1 and a summary text; OUTPUT_DIR/progress.log gets
+//    one line per LM iteration while it runs.
+// --check-fd: instead of calibrating, compares central-difference Jacobian columns (eq. 3.23) at the
+//    generating constants for substep tolerances 1e-7 (reference), 1e-6, 1e-5 and steps 1e-2, 5e-3:
+//    the derivative noise from adaptive substepping that a looser tolerance brings.
 #include <fracas/dafalias_manzari/calibration.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -16,6 +22,8 @@
 #include <fstream>
 #include <iostream>
 #include <random>
+#include <stdexcept>
+#include <tuple>
 
 using namespace fracas::dafalias_manzari;
 
@@ -23,17 +31,46 @@ int main(int argc, char **argv)
 {
   if (argc < 2)
     {
-      std::cerr << "usage: dm_identifiability OUTPUT_DIR [--quick]\n";
+      std::cerr << "usage: dm_identifiability OUTPUT_DIR [--quick] [--stol S] [--max-iterations N] [--steps N] "
+                   "[--every N] [--check-fd]\n";
       return 2;
     }
-  const std::string out   = argv[1];
-  const bool        quick = argc > 2 && std::strcmp(argv[2], "--quick") == 0;
+  const std::string out      = argv[1];
+  bool              quick    = false, check_fd = false;
+  double            stol     = 1e-7;
+  unsigned int      max_it   = 12, n_steps = 40, every = 2;
+  for (int a = 2; a < argc; ++a)
+    {
+      const std::string k = argv[a];
+      auto              next = [&]() -> std::string {
+        if (a + 1 >= argc)
+          throw std::invalid_argument(k + " needs a value");
+        return argv[++a];
+      };
+      if (k == "--quick")
+        quick = true;
+      else if (k == "--check-fd")
+        check_fd = true;
+      else if (k == "--stol")
+        stol = std::stod(next());
+      else if (k == "--max-iterations")
+        max_it = std::stoul(next());
+      else if (k == "--steps")
+        n_steps = std::stoul(next());
+      else if (k == "--every")
+        every = std::stoul(next());
+      else
+        {
+          std::cerr << "dm_identifiability: unknown option " << k << "\n";
+          return 2;
+        }
+    }
   std::filesystem::create_directories(out);
   const auto t0 = std::chrono::steady_clock::now();
 
   const Parameters   truth = table_3_3("case 12b");
   IntegratorSettings set;
-  set.stol = 1e-7; // tight enough that central differences of eq. 3.23 are not integration noise
+  set.stol = stol; // central differences of eq. 3.23 must not be integration noise (see --check-fd)
 
   // --- 1. synthetic EDD ---------------------------------------------------------------------
   struct Spec
@@ -57,7 +94,6 @@ int main(int argc, char **argv)
   };
   if (quick)
     specs = {specs[0], specs[1], specs[4], specs[8]};
-  const unsigned int n_steps = 40, every = 2;
   std::mt19937       rng(20261214);
   std::normal_distribution<double> gauss(0., 1.);
   std::vector<DatabaseEntry>      db;
@@ -92,6 +128,64 @@ int main(int argc, char **argv)
   write_database(out + "/edd", db);
   db = read_database(out + "/edd"); // calibrate from what is on disk (the format round trip)
 
+  if (check_fd)
+    {
+      // Derivative noise of eq. 3.23 against the substep tolerance and the difference step.
+      const std::vector<std::string> names = {"G0", "nu", "M", "c", "lambda_c", "e0_c", "xi", "h0", "c_h", "n_b", "A0", "n_d"};
+      auto column = [&](const double tol, const double rel, const unsigned int i) {
+        IntegratorSettings s2 = set;
+        s2.stol               = tol;
+        Parameters          a = truth, b = truth;
+        const double        h = rel * std::abs(truth[i]);
+        a[i] += h;
+        b[i] -= h;
+        std::vector<double> ra, rb;
+        residuals(a, s2, db, "training", ra);
+        residuals(b, s2, db, "training", rb);
+        std::vector<double> c(ra.size());
+        for (unsigned int k = 0; k < ra.size(); ++k)
+          c[k] = (ra[k] - rb[k]) / (2 * h) * std::abs(truth[i]); // d r / d ln θ
+        return c;
+      };
+      std::ofstream f(out + "/fd_check.csv");
+      f << "parameter,norm_ref,rel_diff_stol1e-6,rel_diff_stol1e-5,rel_diff_stol1e-5_step5e-3,rel_diff_stol1e-7_step5e-3\n";
+      std::cout << "relative difference of J columns (d r / d ln theta) against STOL 1e-7, step 1e-2\n";
+      for (const auto &n : names)
+        {
+          const unsigned int  i   = Parameters::index(n);
+          const auto          ref = column(1e-7, 1e-2, i);
+          double              nr  = 0;
+          for (double v : ref)
+            nr += v * v;
+          nr = std::sqrt(nr);
+          f << n << ',' << nr;
+          std::cout << n << " |J| " << nr;
+          for (const auto &c : std::vector<std::pair<double, double>>{{1e-6, 1e-2}, {1e-5, 1e-2}, {1e-5, 5e-3}, {1e-7, 5e-3}})
+            {
+              const auto col = column(c.first, c.second, i);
+              double     d   = 0;
+              for (unsigned int k = 0; k < col.size(); ++k)
+                d += (col[k] - ref[k]) * (col[k] - ref[k]);
+              f << ',' << std::sqrt(d) / std::max(nr, 1e-300);
+              std::cout << "  [" << c.first << ", " << c.second << "] " << std::sqrt(d) / std::max(nr, 1e-300);
+            }
+          f << "\n";
+          std::cout << std::endl;
+        }
+      // cost of one training evaluation per tolerance
+      for (const double tol : {1e-7, 1e-6, 1e-5})
+        {
+          IntegratorSettings s2 = set;
+          s2.stol               = tol;
+          const auto          a = std::chrono::steady_clock::now();
+          std::vector<double> r;
+          residuals(truth, s2, db, "training", r);
+          std::cout << "one training evaluation at STOL " << tol << ": "
+                    << std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count() << " s wall\n";
+        }
+      return 0;
+    }
+
   // --- 2. perturbed start, multi-step calibration -----------------------------------------
   CalibrationOptions opt = default_options();
   if (quick)
@@ -107,17 +201,49 @@ int main(int argc, char **argv)
         const double s = coin(rng) ? 1.2 : 0.8;
         start[i]       = std::min(std::max(truth[i] * s, opt.lower[i]), opt.upper[i]);
       }
+  std::ofstream progress(out + "/progress.log");
+  progress << "STOL " << stol << ", " << n_steps << " strain steps per test, every " << every
+           << "th step a data point, at most " << max_it << " LM iterations per step\n";
+  progress << "start:";
+  for (unsigned int i = 0; i < Parameters::n_constants; ++i)
+    progress << ' ' << Parameters::names()[i] << '=' << start[i];
+  progress << std::endl;
   opt.verbose                 = false;
-  opt.max_iterations          = 12; // per step (cost: each LM iteration is 2 N + 1 objective evaluations)
+  opt.log                     = &progress;
+  opt.max_iterations          = max_it; // per step (cost: each LM iteration is 2 N + 1 objective evaluations)
   const CalibrationReport rep = calibrate(start, set, db, opt);
+  progress << "calibration done; standard errors of all 15 constants next" << std::endl;
 
   // Standard errors for all 15 constants at the calibrated point (fixed ones included, to show
   // which ones the data cannot constrain).
   std::vector<unsigned int> all;
   for (unsigned int i = 0; i < Parameters::n_constants; ++i)
     all.push_back(i);
-  double     sv_all = 0;
-  const auto se_all = quick ? rep.std_error : standard_errors(rep.calibrated, set, db, all, opt.relative_fd_step, &sv_all);
+  double                           sv_all = 0;
+  std::vector<std::vector<double>> corr;
+  const auto se_all = standard_errors(rep.calibrated, set, db, all, opt.relative_fd_step, &sv_all, &corr);
+  {
+    std::ofstream c(out + "/dafalias_manzari_correlation.csv");
+    c.precision(4);
+    c << "parameter";
+    for (unsigned int i = 0; i < all.size(); ++i)
+      c << ',' << Parameters::names()[i];
+    c << "\n";
+    for (unsigned int i = 0; i < all.size(); ++i)
+      {
+        c << Parameters::names()[i];
+        for (unsigned int j = 0; j < all.size(); ++j)
+          c << ',' << corr[i][j];
+        c << "\n";
+      }
+  }
+  // The strongest correlations among the calibrated constants.
+  std::vector<std::tuple<double, unsigned int, unsigned int>> pairs;
+  for (unsigned int i = 0; i < all.size(); ++i)
+    for (unsigned int j = i + 1; j < all.size(); ++j)
+      if (rep.calibrated_flag[i] && rep.calibrated_flag[j] && std::isfinite(corr[i][j]))
+        pairs.emplace_back(std::abs(corr[i][j]), i, j);
+  std::sort(pairs.rbegin(), pairs.rend());
 
   // --- 3. outputs ---------------------------------------------------------------------------
   {
@@ -152,6 +278,13 @@ int main(int argc, char **argv)
   s << "f verification: start " << rep.f_verification_start << " calibrated " << rep.f_verification_final << "\n";
   for (const auto &l : rep.step_summaries)
     s << l << "\n";
+  s << "strongest correlations (all 15 in J^T W J, calibrated pairs):";
+  for (unsigned int k = 0; k < std::min<std::size_t>(8, pairs.size()); ++k)
+    s << ' ' << Parameters::names()[std::get<1>(pairs[k])] << '/' << Parameters::names()[std::get<2>(pairs[k])] << ' '
+      << corr[std::get<1>(pairs[k])][std::get<2>(pairs[k])];
+  s << "\n";
+  s << "settings: STOL " << stol << ", " << n_steps << " strain steps, data every " << every << ", max "
+    << max_it << " LM iterations per step\n";
   s << "LM iterations " << rep.iterations << ", objective evaluations " << rep.simulations << "\n";
   s << "smallest singular value of sqrt(W) J (calibrated constants) " << rep.smallest_singular_value << "\n";
   s << "smallest singular value of sqrt(W) J (all 15, zero columns removed) " << sv_all << "\n";

@@ -13,6 +13,7 @@
 #include <fracas/dafalias_manzari/lab_test.h>
 
 #include <array>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -61,8 +62,9 @@ namespace fracas
       double       relative_fd_step = 1e-2; // eq. 3.23 δθ_j = relative_fd_step * max(|θ_j|, scale_j)
       double       c1               = 0.;   // eq. 3.24 C1: stop when f <= c1 (seed: 0.01)
       double       c2               = 1e-8; // eq. 3.24 C2: projected-gradient tolerance
-      unsigned int max_iterations   = 50;
+      unsigned int max_iterations   = 50; // per step; reaching it is reported (CalibrationReport::hit_iteration_cap)
       bool         verbose          = false;
+      std::ostream *log             = nullptr; // progress: one line per LM iteration (f, evaluations, constants)
     };
     /** Bounds: a broad physically admissible box around Table 3.3's range. */
     CalibrationOptions default_options();
@@ -76,16 +78,20 @@ namespace fracas
       double       f_start = 0, f_final = 0, f_verification_start = 0, f_verification_final = 0;
       unsigned int n_residuals = 0, iterations = 0, simulations = 0;
       std::vector<std::string> step_summaries;
+      std::vector<bool>        hit_iteration_cap; // per step: stopped by max_iterations, not by a tolerance
       double       smallest_singular_value = 0;
     };
 
     CalibrationReport calibrate(const Parameters &start, const IntegratorSettings &settings,
                                 const std::vector<DatabaseEntry> &db, const CalibrationOptions &options);
 
-    /** Standard errors from J^T W J at θ (free constants only), central differences. */
+    /** Standard errors from J^T W J at θ (free constants only), central differences. If
+        `correlation` is given it receives the correlation matrix of (J^T W J)^-1 over `free`
+        (NaN rows/columns for constants without influence). */
     std::array<double, Parameters::n_constants> standard_errors(const Parameters &theta, const IntegratorSettings &settings,
                                                                 const std::vector<DatabaseEntry> &db,
                                                                 const std::vector<unsigned int> &free,
-                                                                double relative_step, double *smallest_sv = nullptr);
+                                                                double relative_step, double *smallest_sv = nullptr,
+                                                                std::vector<std::vector<double>> *correlation = nullptr);
   } // namespace dafalias_manzari
 } // namespace fracas
