@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Plots of the Dafalias-Manzari lab tests and calibration fits (issue #10).
    dm_plots.py lab  results/dafalias_manzari_lab
-   dm_plots.py fits results/dafalias_manzari_identifiability"""
+   dm_plots.py fits results/dafalias_manzari_identifiability [PNG] [DATA_LABEL]
+   dm_plots.py edd  results/dafalias_manzari_edd"""
 import csv, glob, os, sys
 import matplotlib
 matplotlib.use("Agg")
@@ -100,8 +101,11 @@ def lab(d):
     ax.legend(); ax.set_title("Modified Euler substepping: error vs cost"); fig.tight_layout()
     fig.savefig("results/dafalias_manzari_convergence.png", dpi=120); plt.close(fig)
 
-def fits(d):
-    with open(d + "/dafalias_manzari_fits.csv") as fh:
+def fits(d, png="results/dafalias_manzari_fits.png", data_label="data (2% noise)"):
+    path = d + "/dafalias_manzari_fits.csv"
+    if not os.path.exists(path):
+        path = d + "/fits.csv"
+    with open(path) as fh:
         rows = list(csv.DictReader(fh))
     tests = []
     for r in rows:
@@ -115,15 +119,39 @@ def fits(d):
         for j, (a, b, c, lab_) in enumerate([("q_data", "q_start", "q_calibrated", "q (kPa)"),
                                             ("y2_data", "y2_start", "y2_calibrated", rr[0]["y2_name"])]):
             A = ax[j][k]
-            A.plot(x, [float(r[a]) for r in rr], "k.", ms=3, label="data (2% noise)")
+            A.plot(x, [float(r[a]) for r in rr], "k.", ms=3, label=data_label)
             A.plot(x, [float(r[b]) for r in rr], "b--", lw=1, label="start")
-            A.plot(x, [float(r[c]) for r in rr], "r-", lw=1, label="calibrated")
+            A.plot(x, [float(r[c]) for r in rr], "r-", lw=1,
+                   label="calibrated" if rr[0]["set"] == "training" else "prediction")
             A.set_ylabel(lab_ if lab_ != "p" else "p' (kPa)")
             A.tick_params(labelsize=7)
         ax[0][k].set_title("%s\n%s e0=%s p0=%s" % (rr[0]["set"], rr[0]["type"].replace("triaxial", "tx"), rr[0]["e0"], rr[0]["p0"]), fontsize=7)
         ax[1][k].set_xlabel("strain (%)", fontsize=7)
     ax[0][0].legend(fontsize=6)
-    fig.tight_layout(); fig.savefig("results/dafalias_manzari_fits.png", dpi=110); plt.close(fig)
+    for k, t in enumerate(tests):
+        if [r for r in rows if r["test"] == t][0]["set"] == "verification":
+            ax[0][k].legend(fontsize=6)
+            break
+    fig.tight_layout(); fig.savefig(png, dpi=110); plt.close(fig)
+
+def edd(d):
+    """The DEM virtual tests of the EDD: q and e against axial strain, and e against p."""
+    with open(d + "/manifest.csv") as fh:
+        man = list(csv.DictReader(fh))
+    fig, ax = plt.subplots(1, 3, figsize=(15, 4.5))
+    for m in man:
+        c = read(os.path.join(d, m["file"]))
+        ls = "-" if m["set"] == "training" else "--"
+        col = "tab:blue" if float(m["e0"]) < 0.6 else "tab:red"
+        lab_ = "%s %s e0=%.3f p0=%.0f" % (m["source"], m["set"], float(m["e0"]), float(m["p0"]))
+        ax[0].plot([100 * x for x in c["eps_a"]], c["q"], ls, color=col, lw=1, alpha=0.5 + float(m["p0"]) / 1000, label=lab_)
+        ax[1].plot([100 * x for x in c["eps_a"]], c["e"], ls, color=col, lw=1, alpha=0.5 + float(m["p0"]) / 1000)
+        ax[2].plot(c["p"], c["e"], ls, color=col, lw=1, alpha=0.5 + float(m["p0"]) / 1000)
+    ax[0].set_xlabel("axial strain (%)"); ax[0].set_ylabel("q (kPa)"); ax[0].legend(fontsize=6)
+    ax[1].set_xlabel("axial strain (%)"); ax[1].set_ylabel("e")
+    ax[2].set_xlabel("p' (kPa)"); ax[2].set_ylabel("e"); ax[2].set_xscale("log")
+    ax[0].set_title("DEM drained triaxial (constant sigma3), 1000 grains\nblue: dense (compaction friction 0), red: loose (0.5); dashed: verification", fontsize=8)
+    fig.tight_layout(); fig.savefig("results/dafalias_manzari_edd.png", dpi=110); plt.close(fig)
 
 if __name__ == "__main__":
-    {"lab": lab, "fits": fits}[sys.argv[1]](sys.argv[2])
+    {"lab": lab, "fits": fits, "edd": edd}[sys.argv[1]](*sys.argv[2:])

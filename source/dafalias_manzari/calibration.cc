@@ -96,9 +96,25 @@ namespace fracas
         const std::vector<DatabaseEntry> *db;
         std::vector<unsigned int>         free;
         unsigned int                     *simulations;
+        // The simulations are deterministic, and Ceres evaluates the central-difference Jacobian
+        // at a point twice per accepted LM step (observed: 2(2P + 1) + 1 functor calls per
+        // iteration); a memo of the latest evaluations, keyed by the exact parameter vector,
+        // returns the same numbers without rerunning the tests.
+        mutable std::vector<std::pair<std::vector<double>, std::vector<double>>> memo;
+        mutable unsigned int                                                    memo_hits = 0;
 
         bool operator()(double const *const *x, double *res) const
         {
+          std::vector<double> key(free.size());
+          for (unsigned int k = 0; k < free.size(); ++k)
+            key[k] = x[k][0];
+          for (const auto &m : memo)
+            if (m.first == key)
+              {
+                ++memo_hits;
+                std::copy(m.second.begin(), m.second.end(), res);
+                return true;
+              }
           const Parameters p = with(*base, free, x);
           if (!p.check().empty())
             return false;
@@ -107,6 +123,9 @@ namespace fracas
           if (!residuals(p, *settings, *db, "training", r))
             return false;
           std::copy(r.begin(), r.end(), res);
+          if (memo.size() >= 4 * free.size() + 4)
+            memo.erase(memo.begin());
+          memo.emplace_back(key, r);
           return true;
         }
       };
@@ -233,6 +252,14 @@ namespace fracas
       for (unsigned int k = 0; k < P; ++k)
         if (J.col(k).norm() > 1e-8 * cmax)
           keep.push_back(k);
+      if (correlation)
+        correlation->assign(P, std::vector<double>(P, std::numeric_limits<double>::quiet_NaN()));
+      if (keep.empty()) // no free constant influences the data
+        {
+          if (smallest_sv)
+            *smallest_sv = 0.;
+          return se;
+        }
       Eigen::MatrixXd Jk(n, keep.size());
       for (unsigned int k = 0; k < keep.size(); ++k)
         Jk.col(k) = J.col(keep[k]);
@@ -246,7 +273,6 @@ namespace fracas
         se[free[keep[k]]] = std::sqrt(std::max(cov(k, k), 0.));
       if (correlation)
         {
-          correlation->assign(P, std::vector<double>(P, std::numeric_limits<double>::quiet_NaN()));
           for (unsigned int a = 0; a < keep.size(); ++a)
             for (unsigned int b = 0; b < keep.size(); ++b)
               (*correlation)[keep[a]][keep[b]] = cov(a, b) / std::sqrt(std::max(cov(a, a) * cov(b, b), 1e-300));
@@ -304,11 +330,17 @@ namespace fracas
           so.trust_region_strategy_type   = ceres::LEVENBERG_MARQUARDT;
           so.linear_solver_type           = ceres::DENSE_QR;
           so.max_num_iterations           = options.max_iterations;
+          so.initial_trust_region_radius  = options.initial_trust_region_radius;
           so.gradient_tolerance           = options.c2; // eq. 3.24 C2
           so.function_tolerance           = 1e-10;
           so.parameter_tolerance          = 1e-10;
           so.minimizer_progress_to_stdout = options.verbose;
           so.num_threads                  = 1;
+          // Plain bounded LM: candidates are projected onto the bounds. Ceres's default projected
+          // line search for bounded problems evaluates the central-difference gradient at every
+          // trial step (observed: ~100 simulations for one rejected LM step with 5 free
+          // constants), which the simulation cost cannot afford.
+          so.max_num_line_search_step_size_iterations = 0;
           CostStop stop;
           stop.c1 = options.c1;
           so.callbacks.push_back(&stop);
@@ -334,7 +366,7 @@ namespace fracas
           for (unsigned int k = 0; k < step.free.size(); ++k)
             o << (k ? " " : "") << step.free[k];
           o << "): f " << summary.initial_cost << " -> " << summary.final_cost << ", " << summary.iterations.size()
-            << " iterations, " << summary.message
+            << " iterations, " << summary.message << ", " << obj->memo_hits << " repeated evaluations from the memo"
             << (rep.hit_iteration_cap.back() ? " [ITERATION CAP HIT: not converged]" : "") << "; result:";
           for (unsigned int k = 0; k < free.size(); ++k)
             o << ' ' << step.free[k] << '=' << x[k];

@@ -7,6 +7,8 @@
 //   --bound NAME=LO:HI  bounds of a constant (default: default_options()), repeatable
 //   --stol S            substep tolerance (default 1e-6)
 //   --max-iterations N  LM iterations per step (default 15; reaching it is reported)
+//   --radius R          initial LM trust-region radius (default Ceres's 1e4; smaller keeps the
+//                       first steps near a hand-made start instead of on the bounds)
 // Writes OUTPUT_DIR/calibration.csv (parameter,start,calibrated,std_error,free), fits.csv (the
 // format of dm_identifiability's fits, read by scripts/dm_plots.py fits), per_test.csv (f of each
 // test at start and at the calibrated constants), correlation.csv, summary.txt and progress.log.
@@ -106,6 +108,8 @@ int main(int argc, char **argv)
             set.stol = std::stod(v);
           else if (k == "--max-iterations")
             opt.max_iterations = std::stoul(v);
+          else if (k == "--radius")
+            opt.initial_trust_region_radius = std::stod(v);
           else
             throw std::invalid_argument("unknown option " + k);
         }

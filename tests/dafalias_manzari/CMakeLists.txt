@@ -2,4 +2,5 @@ fracas_add_unit_test(dafalias_manzari_model model.cc LIBS fracas_dafalias_manzar
 fracas_add_unit_test(dafalias_manzari_plugin plugin.cc LIBS fracas_dafalias_manzari)
 if(FRACAS_DM_HAVE_CERES)
   fracas_add_unit_test(dafalias_manzari_calibration calibration.cc LIBS fracas_dafalias_manzari_calibration)
+  target_compile_definitions(dafalias_manzari_calibration PRIVATE FRACAS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()

@@ -8,6 +8,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <stdexcept>
 
 using namespace fracas::dafalias_manzari;
 
@@ -92,4 +94,71 @@ BOOST_AUTO_TEST_CASE(bounded_lm_recovers_two_constants)
   const auto se = standard_errors(truth, set, db, {Parameters::index("M"), Parameters::index("c_z")}, 1e-2);
   BOOST_TEST(std::isnan(se[Parameters::index("c_z")]));
   BOOST_TEST(std::isfinite(se[Parameters::index("M")]));
+}
+
+// The EDD holds laboratory-like and DEM virtual tests side by side (seed §3.4): a manifest that
+// mixes a `synthetic` row (Case 12b stand-in for a laboratory test) and a `dem` row (a DEM
+// virtual drained triaxial test converted by scripts/dm_dem_to_edd.py) is read, each row keeps its
+// source and set, the DEM curve starts at the manifest's e0 and p0 (compression positive, kPa), and
+// the objective treats both alike: zero for the synthetic curve at its generating constants, finite
+// and positive for the DEM curve. An unknown source is refused.
+BOOST_AUTO_TEST_CASE(mixed_synthetic_and_dem_manifest)
+{
+  const std::string dir = std::string(FRACAS_SOURCE_DIR) + "/tests/dafalias_manzari/data/edd_mixed";
+  const auto        db  = read_database(dir);
+  BOOST_REQUIRE(db.size() == 2);
+  BOOST_TEST(db[0].source == "synthetic");
+  BOOST_TEST(db[0].set == "training");
+  BOOST_TEST(db[1].source == "dem");
+  BOOST_TEST(db[1].set == "verification");
+  BOOST_TEST((db[1].test.type == TestType::drained_triaxial_compression));
+  const auto &dem = db[1].data.records;
+  BOOST_REQUIRE(dem.size() == 11);
+  BOOST_TEST(std::abs(dem.front().e - db[1].test.e0) < 1e-6);
+  BOOST_TEST(std::abs(dem.front().p - db[1].test.p0) < 1e-3);
+  BOOST_TEST(std::abs(dem.back().eps_a - db[1].test.max_strain) < 1e-6);
+  for (unsigned int i = 1; i < dem.size(); ++i)
+    {
+      BOOST_TEST(dem[i].eps_a > dem[i - 1].eps_a);                                 // compression positive
+      BOOST_TEST(std::abs(dem[i].p - db[1].test.p0 - dem[i].q / 3.) < 0.02 * db[1].test.p0); // constant sigma3
+    }
+  BOOST_TEST(dem.back().e > dem.front().e); // the dense DEM packing dilates
+
+  const Parameters   truth = table_3_3("case 12b");
+  IntegratorSettings set; // STOL 1e-5, as the synthetic row was generated
+  std::vector<double> r;
+  BOOST_REQUIRE(residuals(truth, set, db, "training", r));
+  BOOST_TEST(r.size() == 2 * db[0].data.records.size());
+  double f = 0;
+  for (double v : r)
+    f += 0.5 * v * v;
+  BOOST_TEST(f < 1e-12);
+  BOOST_REQUIRE(residuals(truth, set, db, "verification", r));
+  BOOST_TEST(r.size() == 2 * dem.size());
+  f = 0;
+  for (double v : r)
+    f += 0.5 * v * v;
+  BOOST_TEST(f > 1e-3); // Case 12b is not the DEM material
+  BOOST_TEST(std::isfinite(f));
+
+  // An unknown source is refused with a message naming the allowed ones.
+  const std::string bad = "dm_edd_bad_source";
+  std::filesystem::create_directories(bad);
+  std::filesystem::copy_file(dir + "/dem_dense_100_sub.csv", bad + "/d.csv",
+                             std::filesystem::copy_options::overwrite_existing);
+  {
+    std::ofstream m(bad + "/manifest.csv");
+    m << "name,file,source,set,test,e0,p0,b,max_strain,n_steps,weight\n"
+      << "d,d.csv,lab,training,drained triaxial compression,0.51,100,0.5,0.1,100,1\n";
+  }
+  bool refused = false;
+  try
+    {
+      read_database(bad);
+    }
+  catch (const std::runtime_error &e)
+    {
+      refused = std::string(e.what()).find("experiment|dem|synthetic") != std::string::npos;
+    }
+  BOOST_TEST(refused);
 }

@@ -64,6 +64,7 @@ namespace fracas
       double       c2               = 1e-8; // eq. 3.24 C2: projected-gradient tolerance
       unsigned int max_iterations   = 50; // per step; reaching it is reported (CalibrationReport::hit_iteration_cap)
       bool         verbose          = false;
+      double       initial_trust_region_radius = 1e4; // Ceres's default
       std::ostream *log             = nullptr; // progress: one line per LM iteration (f, evaluations, constants)
     };
     /** Bounds: a broad physically admissible box around Table 3.3's range. */
