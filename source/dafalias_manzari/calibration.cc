@@ -7,6 +7,7 @@
 
 #include <Eigen/SVD>
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -95,9 +96,25 @@ namespace fracas
         const std::vector<DatabaseEntry> *db;
         std::vector<unsigned int>         free;
         unsigned int                     *simulations;
+        // The simulations are deterministic, and Ceres evaluates the central-difference Jacobian
+        // at a point twice per accepted LM step (observed: 2(2P + 1) + 1 functor calls per
+        // iteration); a memo of the latest evaluations, keyed by the exact parameter vector,
+        // returns the same numbers without rerunning the tests.
+        mutable std::vector<std::pair<std::vector<double>, std::vector<double>>> memo;
+        mutable unsigned int                                                    memo_hits = 0;
 
         bool operator()(double const *const *x, double *res) const
         {
+          std::vector<double> key(free.size());
+          for (unsigned int k = 0; k < free.size(); ++k)
+            key[k] = x[k][0];
+          for (const auto &m : memo)
+            if (m.first == key)
+              {
+                ++memo_hits;
+                std::copy(m.second.begin(), m.second.end(), res);
+                return true;
+              }
           const Parameters p = with(*base, free, x);
           if (!p.check().empty())
             return false;
@@ -106,6 +123,9 @@ namespace fracas
           if (!residuals(p, *settings, *db, "training", r))
             return false;
           std::copy(r.begin(), r.end(), res);
+          if (memo.size() >= 4 * free.size() + 4)
+            memo.erase(memo.begin());
+          memo.emplace_back(key, r);
           return true;
         }
       };
@@ -117,6 +137,31 @@ namespace fracas
         ceres::CallbackReturnType operator()(const ceres::IterationSummary &s) override
         {
           return (c1 > 0 && s.cost <= c1) ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
+        }
+      };
+
+      /** Progress line per LM iteration (so that a run cut short still tells something). */
+      struct ProgressLog : public ceres::IterationCallback
+      {
+        std::ostream                         *out;
+        unsigned int                          step;
+        const std::vector<std::string>       *names;
+        const std::vector<double>            *x;
+        const unsigned int                   *simulations;
+        std::chrono::steady_clock::time_point t0;
+        ceres::CallbackReturnType operator()(const ceres::IterationSummary &s) override
+        {
+          if (out)
+            {
+              *out << "step " << step << " iteration " << s.iteration << " f " << s.cost << " |g| "
+                   << s.gradient_max_norm << (s.step_is_successful ? "" : " (rejected)") << " evaluations "
+                   << *simulations << " wall "
+                   << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s:";
+              for (unsigned int k = 0; k < names->size(); ++k)
+                *out << ' ' << (*names)[k] << '=' << (*x)[k];
+              *out << std::endl;
+            }
+          return ceres::SOLVER_CONTINUE;
         }
       };
 
@@ -178,7 +223,8 @@ namespace fracas
     std::array<double, Parameters::n_constants> standard_errors(const Parameters &theta, const IntegratorSettings &settings,
                                                                 const std::vector<DatabaseEntry> &db,
                                                                 const std::vector<unsigned int> &free,
-                                                                const double relative_step, double *smallest_sv)
+                                                                const double relative_step, double *smallest_sv,
+                                                                std::vector<std::vector<double>> *correlation)
     {
       std::array<double, Parameters::n_constants> se;
       se.fill(std::numeric_limits<double>::quiet_NaN());
@@ -206,6 +252,14 @@ namespace fracas
       for (unsigned int k = 0; k < P; ++k)
         if (J.col(k).norm() > 1e-8 * cmax)
           keep.push_back(k);
+      if (correlation)
+        correlation->assign(P, std::vector<double>(P, std::numeric_limits<double>::quiet_NaN()));
+      if (keep.empty()) // no free constant influences the data
+        {
+          if (smallest_sv)
+            *smallest_sv = 0.;
+          return se;
+        }
       Eigen::MatrixXd Jk(n, keep.size());
       for (unsigned int k = 0; k < keep.size(); ++k)
         Jk.col(k) = J.col(keep[k]);
@@ -217,6 +271,12 @@ namespace fracas
       Eigen::MatrixXd cov = s2 * JTJ.inverse();
       for (unsigned int k = 0; k < keep.size(); ++k)
         se[free[keep[k]]] = std::sqrt(std::max(cov(k, k), 0.));
+      if (correlation)
+        {
+          for (unsigned int a = 0; a < keep.size(); ++a)
+            for (unsigned int b = 0; b < keep.size(); ++b)
+              (*correlation)[keep[a]][keep[b]] = cov(a, b) / std::sqrt(std::max(cov(a, a) * cov(b, b), 1e-300));
+        }
       return se;
     }
 
@@ -270,14 +330,29 @@ namespace fracas
           so.trust_region_strategy_type   = ceres::LEVENBERG_MARQUARDT;
           so.linear_solver_type           = ceres::DENSE_QR;
           so.max_num_iterations           = options.max_iterations;
+          so.initial_trust_region_radius  = options.initial_trust_region_radius;
           so.gradient_tolerance           = options.c2; // eq. 3.24 C2
           so.function_tolerance           = 1e-10;
           so.parameter_tolerance          = 1e-10;
           so.minimizer_progress_to_stdout = options.verbose;
           so.num_threads                  = 1;
+          // Plain bounded LM: candidates are projected onto the bounds. Ceres's default projected
+          // line search for bounded problems evaluates the central-difference gradient at every
+          // trial step (observed: ~100 simulations for one rejected LM step with 5 free
+          // constants), which the simulation cost cannot afford.
+          so.max_num_line_search_step_size_iterations = 0;
           CostStop stop;
           stop.c1 = options.c1;
           so.callbacks.push_back(&stop);
+          ProgressLog progress;
+          progress.out         = options.log;
+          progress.step        = rep.cost_per_step.size() + 1;
+          progress.names       = &step.free;
+          progress.x           = &x;
+          progress.simulations = &rep.simulations;
+          progress.t0          = std::chrono::steady_clock::now();
+          so.update_state_every_iteration = true; // x is current in the progress callback
+          so.callbacks.push_back(&progress);
           ceres::Solver::Summary summary;
           // The functor reads rep.calibrated for the fixed constants; x holds the free ones.
           ceres::Solve(so, &problem, &summary);
@@ -285,13 +360,19 @@ namespace fracas
             rep.calibrated[free[k]] = x[k];
           rep.iterations += summary.iterations.size();
           rep.cost_per_step.push_back(summary.final_cost);
+          rep.hit_iteration_cap.push_back(summary.termination_type == ceres::NO_CONVERGENCE);
           std::ostringstream o;
           o << "step " << rep.cost_per_step.size() << " (";
           for (unsigned int k = 0; k < step.free.size(); ++k)
             o << (k ? " " : "") << step.free[k];
           o << "): f " << summary.initial_cost << " -> " << summary.final_cost << ", " << summary.iterations.size()
-            << " iterations, " << summary.message;
+            << " iterations, " << summary.message << ", " << obj->memo_hits << " repeated evaluations from the memo"
+            << (rep.hit_iteration_cap.back() ? " [ITERATION CAP HIT: not converged]" : "") << "; result:";
+          for (unsigned int k = 0; k < free.size(); ++k)
+            o << ' ' << step.free[k] << '=' << x[k];
           rep.step_summaries.push_back(o.str());
+          if (options.log)
+            *options.log << o.str() << std::endl;
         }
       residuals(rep.calibrated, settings, db, "training", r);
       rep.f_final = half_norm2(r);
