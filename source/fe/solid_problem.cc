@@ -623,6 +623,23 @@ namespace fracas
   }
 
   template <int dim>
+  void SolidProblem<dim>::add_small_strain_force(const CellCache &c, const unsigned int q,
+                                                 const MaterialOutputs<dim> &out,
+                                                 std::vector<double>        &fl) const
+  {
+    const unsigned int nd = fe.n_dofs_per_cell();
+    const double      *g  = &c.grad[q * n_v * dim];
+    for (unsigned int i = 0; i < nd; ++i)
+      {
+        const unsigned int v = dof_vertex[i], a = dof_component[i];
+        double             s = 0;
+        for (unsigned int b = 0; b < dim; ++b)
+          s += out.stress[q][a][b] * g[v * dim + b];
+        fl[i] += s * c.JxW[q];
+      }
+  }
+
+  template <int dim>
   void SolidProblem<dim>::add_hourglass_force(const CellCache &c, const std::vector<double> &ul,
                                               std::vector<double> &fl, ForceTotals &t) const
   {
@@ -683,15 +700,7 @@ namespace fracas
         for (unsigned int q = 0; q < n_q; ++q)
           {
             store_point_results(c, q, in, out, totals);
-            const double *g = &c.grad[q * n_v * dim];
-            for (unsigned int i = 0; i < nd; ++i)
-              {
-                const unsigned int v = dof_vertex[i], a = dof_component[i];
-                double             s = 0;
-                for (unsigned int b = 0; b < dim; ++b)
-                  s += out.stress[q][a][b] * g[v * dim + b];
-                fl[i] += s * c.JxW[q];
-              }
+            add_small_strain_force(c, q, out, fl);
           }
         totals.qp_updates += n_q;
         if (one_point)

@@ -224,15 +224,7 @@ namespace fracas
             for (unsigned int q = 0; q < n_q; ++q)
               {
                 store_point_results(c, q, in, out, totals);
-                const double *g = &c.grad[q * n_v * dim];
-                for (unsigned int i = 0; i < nd; ++i)
-                  {
-                    const unsigned int v = dof_vertex[i], a = dof_component[i];
-                    double             s = 0;
-                    for (unsigned int b = 0; b < dim; ++b)
-                      s += out.stress[q][a][b] * g[v * dim + b];
-                    fl[i] += s * c.JxW[q];
-                  }
+                add_small_strain_force(c, q, out, fl);
                 if (K)
                   add_material_stiffness(c, q, out.tangent[q], 1.);
               }

@@ -245,6 +245,9 @@ namespace fracas
     /** Store point q's stress, strain and energies and add its energies to t. */
     void store_point_results(const CellCache &c, unsigned int q, const MaterialInputs<dim> &in,
                              const MaterialOutputs<dim> &out, ForceTotals &t) const;
+    /** fl_I += int sigma grad N_I dV of point q (small-strain force). */
+    void add_small_strain_force(const CellCache &c, unsigned int q, const MaterialOutputs<dim> &out,
+                                std::vector<double> &fl) const;
     /** One-point cells: Flanagan-Belytschko hourglass forces into fl, energy into t. */
     void add_hourglass_force(const CellCache &c, const std::vector<double> &ul,
                              std::vector<double> &fl, ForceTotals &t) const;
