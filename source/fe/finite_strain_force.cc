@@ -31,8 +31,11 @@ namespace fracas
                                                               const double time,
                                                               const double time_step)
   {
-    if (nonlocal)
-      nonlocal->update();
+    if (nonlocal) // staggered nonlocal pre-pass, timed as in internal_force()
+      {
+        dealii::TimerOutput::Scope t(timer, "nonlocal pre-pass");
+        nonlocal->update();
+      }
     ForceTotals                              totals;
     const unsigned int                       nd = fe.n_dofs_per_cell();
     static thread_local MaterialInputs<dim>  in;
