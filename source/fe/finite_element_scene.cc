@@ -133,6 +133,8 @@ namespace fracas
       s.set("dim", d);
       s.set("plane_condition", plane_name(plane));
       s.set("material", P.material_name);
+      if (const std::string src = P.material->elastic_constants_source(); !src.empty())
+        s.set("elastic_constants_source", src);
       s.set("quadrature", P.one_point ? "one point" : "full");
       s.set("cells", static_cast<unsigned long>(P.n_cells_global()));
       s.set("dofs", static_cast<unsigned long>(P.dof_handler.n_dofs()));

@@ -11,3 +11,5 @@ set_tests_properties(rve_homogenize_bad_input_exit_2 PROPERTIES LABELS "input;fa
 fracas_add_unit_test(rve_damage_from_unit_cell damage_from_unit_cell.cc LIBS fracas_rve)
 # The test references nothing in fracas_rve by name (the source registers itself at load time).
 target_link_options(rve_damage_from_unit_cell PRIVATE -Wl,--no-as-needed)
+# summary.json names the source of the elastic constants (typed, or the homogenized unit cell).
+fracas_add_script_test(rve_summary_provenance ${CMAKE_CURRENT_SOURCE_DIR}/summary_provenance.py "regression;fast")

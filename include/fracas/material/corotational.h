@@ -57,6 +57,10 @@ namespace fracas
       return base->elastic_stiffness();
     }
     NonlocalRequest nonlocal_request() const override { return base->nonlocal_request(); }
+    std::string     elastic_constants_source() const override
+    {
+      return base->elastic_constants_source();
+    }
     bool            point_failed(dealii::ArrayView<const double> state) const override;
     bool            finite_strain() const override { return true; }
 

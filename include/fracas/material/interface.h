@@ -149,6 +149,11 @@ namespace fracas
         (the corotational decorator, issue 6). Default false: small strain, unchanged. */
     virtual bool finite_strain() const { return false; }
 
+    /** Where the elastic constants came from, for summary.json ("typed", or a source's
+        one-line account such as the unit cell it homogenized); empty when there is nothing to
+        say. */
+    virtual std::string elastic_constants_source() const { return {}; }
+
     /** Whether a point with these internal variables has failed (element erosion). */
     virtual bool point_failed(dealii::ArrayView<const double> /*state*/) const { return false; }
 

@@ -43,7 +43,7 @@ namespace fracas
     double largest_admissible_element_size() const { return model().largest_admissible_element_size(); }
 
     /** Where the elastic constants came from ("typed", or the source's one-line account). */
-    const std::string &elastic_constants_source() const { return elastic_constants_provenance; }
+    std::string elastic_constants_source() const override { return elastic_constants_provenance; }
 
   private:
     damage::OrthotropicDamageParameters             parameters;
