@@ -41,6 +41,7 @@
 #include <fracas/material/corotational.h>
 #include <fracas/output/history_writer.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -101,6 +102,37 @@ namespace fracas
                         "Print the residual norm of every Newton iteration.");
       prm.declare_entry("Maximum steps", "100000", Patterns::Integer(1),
                         "Stop with exit 3 after this many load-step attempts.");
+      prm.declare_entry("IMPL-EX error tolerance", "0", Patterns::Double(0.),
+                        "Adaptive load steps on the IMPL-EX error (Oliver, Huespe & Cante 2008): "
+                        "after a converged step, e = the largest difference over all points and "
+                        "damage directions between the implicitly updated damage and the "
+                        "extrapolated damage the stress of the step used (state variables "
+                        "'damage I..III' and 'implex stress damage I..III', Stress integration = "
+                        "impl-ex). A step with e > this tolerance is rejected and retried with "
+                        "h * max(0.1, 0.7 tol / e) (never below the Minimum step, where it is "
+                        "accepted and counted as forced); an accepted one sets the next step to "
+                        "h * min(1.5, 0.7 tol / e), within [Minimum step, Maximum step]. 0 (the default): off, "
+                        "steps grow by the iteration count as without IMPL-EX.");
+      prm.declare_entry("Control", "prescribed displacement",
+                        Patterns::Selection("prescribed displacement|opening"),
+                        "prescribed displacement: the pseudo time drives the prescribed "
+                        "displacements (value * t / End time). opening (indirect displacement "
+                        "control, for snap-backs; needs Stress integration = impl-ex): the pseudo "
+                        "time drives the opening u_c(b) - u_c(a) of two probes of the scene "
+                        "('Opening probes', component 'Opening component') to Opening end * t / "
+                        "End time, and the load factor lambda of the prescribed displacements "
+                        "(value * lambda) is the unknown of the step. With IMPL-EX a step is linear "
+                        "in (u, lambda), so two solves with the same tangent give the equilibrium "
+                        "at two load factors and lambda follows exactly from the opening (the "
+                        "bordered update without iteration); lambda may fall (snap-back). The run "
+                        "ends when lambda reaches 1 (the prescribed values, that step clipped to "
+                        "lambda = 1) or the opening reaches Opening end.");
+      prm.declare_entry("Opening probes", "", Patterns::Anything(),
+                        "Control = opening: the two probe names 'a, b' (scene probes).");
+      prm.declare_entry("Opening component", "x", Patterns::Selection("x|y|z"),
+                        "Control = opening: the displacement component of the opening.");
+      prm.declare_entry("Opening end", "0", Patterns::Double(0.),
+                        "Control = opening: the opening (m) at t = End time.");
     }
 
     void parse_parameters(ParameterHandler &prm) override
@@ -121,6 +153,17 @@ namespace fracas
       eroded_stiffness = prm.get_double("Eroded cell stiffness");
       max_attempts    = prm.get_integer("Maximum steps");
       verbose         = prm.get_bool("Verbose");
+      implex_tol      = prm.get_double("IMPL-EX error tolerance");
+      opening_control = prm.get("Control") == "opening";
+      opening_probes  = Utilities::split_string_list(prm.get("Opening probes"));
+      opening_comp    = prm.get("Opening component");
+      opening_end     = prm.get_double("Opening end");
+      if (opening_control)
+        {
+          require(opening_probes.size() == 2, base + "Opening probes",
+                  "Control = opening needs two probe names 'a, b'");
+          require(opening_end > 0., base + "Opening end", "Control = opening needs a positive end opening");
+        }
       require(initial_step > 0. && initial_step <= 1., base + "Initial step", "must be in (0, 1]");
       require(max_step >= initial_step && max_step <= 1., base + "Maximum step",
               "must be in [Initial step, 1]");
@@ -143,6 +186,44 @@ namespace fracas
         throw InputError("Material model/Model name",
                          "the quasi-static newton integrator linearizes only the 'corotational' "
                          "finite-strain material");
+      // The IMPL-EX error control reads the implicit and the extrapolated damage by name.
+      implex_index.clear();
+      if (implex_tol > 0. || opening_control)
+        {
+          const auto names = P.material->state_variable_names();
+          for (const char *d : {"I", "II", "III"})
+            {
+              const auto find = [&](const std::string &n) -> int {
+                for (unsigned int k = 0; k < names.size(); ++k)
+                  if (names[k] == n)
+                    return int(k);
+                return -1;
+              };
+              const int a = find(std::string("damage ") + d),
+                        b = find(std::string("implex stress damage ") + d);
+              if (a < 0 || b < 0)
+                throw InputError(base + (implex_tol > 0. ? "IMPL-EX error tolerance" : "Control"),
+                                 "needs a material with IMPL-EX stress integration (state "
+                                 "variables 'damage I..III' and 'implex stress damage I..III'; "
+                                 "Material model/Orthotropic damage/Stress integration = impl-ex), "
+                                 "or 0 to switch the control off");
+              implex_index.emplace_back(a, b);
+            }
+        }
+      opening_index.clear();
+      if (opening_control)
+        {
+          const auto cols = P.probe_columns();
+          for (const auto &name : opening_probes)
+            {
+              const auto it = std::find(cols.begin(), cols.end(), name + "_u" + opening_comp);
+              if (it == cols.end())
+                throw InputError(base + "Opening probes",
+                                 "'" + name + "' (component " + opening_comp +
+                                   ") is not a probe of this scene");
+              opening_index.push_back(it - cols.begin());
+            }
+        }
     }
 
     void run(SolidProblem<dim> &P, const MeshScene<dim> &scene, const OutputOptions &output,
@@ -152,6 +233,13 @@ namespace fracas
     const std::string base = "Time integrator/Quasi-static newton/";
     double            end_time = 1, initial_step = 0.02, max_step = 0.05, min_step = 1e-5,
                       rtol = 1e-6, atol = 1e-10, linear_tol = 1e-10, eroded_stiffness = 1e-6;
+    double            implex_tol = 0.; // 0: no IMPL-EX error control
+    bool              opening_control = false;
+    std::vector<std::string> opening_probes;
+    std::string       opening_comp = "x";
+    double            opening_end  = 0.;
+    std::vector<std::size_t> opening_index; // probe_values() entries of u_c(a), u_c(b)
+    std::vector<std::pair<int, int>> implex_index; // (implicit, extrapolated) damage per direction
     unsigned int      max_iterations = 25, growth_iters = 6, line_search = 6, max_linear = 2000;
     long              max_attempts = 100000;
     bool              extrapolate  = true, verbose = false;
@@ -199,7 +287,7 @@ namespace fracas
     VectorType u(P.owned_dofs, comm), u_conv(P.owned_dofs, comm), u_prev(P.owned_dofs, comm),
       du(P.owned_dofs, comm), f_int(P.owned_dofs, comm), f_ext(P.owned_dofs, comm),
       r(P.owned_dofs, comm), f_conv(P.owned_dofs, comm), zero(P.owned_dofs, comm),
-      u_trial(P.owned_dofs, comm);
+      u_trial(P.owned_dofs, comm), u_A(P.owned_dofs, comm), u_B(P.owned_dofs, comm);
     VectorType u_g(P.owned_dofs, P.relevant_dofs, comm), u_old_g(P.owned_dofs, P.relevant_dofs, comm),
       zero_g(P.owned_dofs, P.relevant_dofs, comm);
 
@@ -239,9 +327,29 @@ namespace fracas
       return P.assemble_implicit(u_g, u_old_g, f_int, matrix ? &K : nullptr, t, dt, eroded_stiffness);
     };
 
+    // Opening control: constrained dofs at load factor lambda, and the opening of the probes.
+    double lambda_conv = 0., lambda_step = 0.;
+    if (opening_control)
+      for (const auto &c : constraints)
+        if (c.kind == SolidProblem<dim>::DofKind::velocity)
+          throw InputError(base + "Control", "opening control scales prescribed displacements, "
+                                             "not prescribed velocities");
+    const auto set_constrained = [&](VectorType &x, const double lambda) {
+      double *xp = x.begin();
+      for (const auto &c : constraints)
+        xp[c.local] = c.kind == SolidProblem<dim>::DofKind::displacement ? c.value * lambda : 0.;
+      x.compress(VectorOperation::insert);
+    };
+    const auto opening = [&](const VectorType &x) {
+      const auto v = P.probe_values(x, zero);
+      return v[opening_index[1]] - v[opening_index[0]];
+    };
+
     unsigned long linear_total = 0, newton_total = 0, solves = 0, cutbacks_total = 0,
                   qp_updates = 0, n_steps = 0, attempts = 0, nonlocal_passes = 0;
     unsigned int  max_iters_step = 0;
+    unsigned long implex_rejections = 0, implex_forced = 0;
+    double        max_implex_error  = 0.;
     const auto    solve = [&]() -> unsigned int {
       TimerOutput::Scope s(timer, "linear solve");
       du = 0.;
@@ -297,7 +405,8 @@ namespace fracas
       energy_error           = std::abs(W_ext - E - D) / sc;
       if (t > 0 && W_ext > 0)
         max_energy_error = std::max(max_energy_error, energy_error);
-      std::vector<double> row = {t, double(n_steps), t / end_time, double(iters), double(lin), res, E, D,
+      std::vector<double> row = {t, double(n_steps), opening_control ? lambda_conv : t / end_time,
+                                 double(iters), double(lin), res, E, D,
                                  W_ext, energy_error, double(cuts)};
       // Reactions: the support forces f_int - f_ext on the constrained dofs.
       VectorType rf(f_conv);
@@ -345,15 +454,16 @@ namespace fracas
             ++nonlocal_passes;
           }
         P.external_force(t_new, f_ext);
-        // Predictor.
+        // Predictor (opening control: the last converged state, constrained dofs at lambda_n).
         u = u_conv;
-        if (extrapolate && dt_prev > 0.)
+        if (extrapolate && dt_prev > 0. && !opening_control)
           u.add(h / dt_prev, u_conv, -h / dt_prev, u_prev);
-        {
-          double *up = u.begin();
-          for (const auto &c : constraints)
-            up[c.local] = prescribed<dim>(c, P.boundary_conditions[c.bc], t_new, end_time);
-        }
+        if (!opening_control)
+          {
+            double *up = u.begin();
+            for (const auto &c : constraints)
+              up[c.local] = prescribed<dim>(c, P.boundary_conditions[c.bc], t_new, end_time);
+          }
         u.compress(VectorOperation::insert);
         u_old_g = u_conv;
 
@@ -361,9 +471,53 @@ namespace fracas
         double       res = 0, ref = 0;
         bool         converged = false;
         std::string  why;
+        lambda_step        = lambda_conv;
+        bool lambda_final  = false;
         try
           {
-            totals = evaluate(u, t_new, h, true);
+            if (opening_control)
+              {
+                // Indirect displacement control (see 'Control'). With IMPL-EX the step is linear:
+                // f_int(u) = K u with the secant K at the extrapolated damage of this step. Solve
+                // 1: equilibrium u_A at lambda_n; solve 2 (same K): u_B at lambda_n + dl. The
+                // equilibrium at lambda is u_A + (lambda - lambda_n) / dl (u_B - u_A), and lambda
+                // follows from the target opening.
+                totals = evaluate(u, t_new, h, true);
+                qp_updates += totals.qp_updates;
+                res = residual(ref);
+                lin += solve();
+                ++iters;
+                ++solves;
+                u_A = u;
+                u_A.add(1., du);
+                const double dl = 0.01;
+                u_B = u_A;
+                set_constrained(u_B, lambda_conv + dl);
+                totals = evaluate(u_B, t_new, h, false);
+                qp_updates += totals.qp_updates;
+                res = residual(ref);
+                lin += solve();
+                ++solves;
+                u_B.add(1., du);
+                const double o_A = opening(u_A), o_B = opening(u_B), slope = (o_B - o_A) / dl;
+                if (!(std::isfinite(slope) && slope > 0.))
+                  throw StepFailure{"the opening does not grow with the load factor"};
+                lambda_step = lambda_conv + (opening_end * t_new / end_time - o_A) / slope;
+                if (!std::isfinite(lambda_step))
+                  throw StepFailure{"non-finite load factor"};
+                if (lambda_step >= 1.)
+                  {
+                    lambda_step  = 1.;
+                    lambda_final = true;
+                  }
+                const double a = (lambda_step - lambda_conv) / dl;
+                u = u_A;
+                u.sadd(1. - a, a, u_B);
+                set_constrained(u, lambda_step);
+                totals = evaluate(u, t_new, h, false);
+              }
+            else
+              totals = evaluate(u, t_new, h, true);
             qp_updates += totals.qp_updates;
             res = residual(ref);
             for (;;)
@@ -478,6 +632,36 @@ namespace fracas
             continue;
           }
 
+        // IMPL-EX error control: the largest |w - w~| of the step's trial state (collective).
+        double implex_error = 0.;
+        if (implex_tol > 0.)
+          {
+            // Eroded cells are not evaluated any more (their trial state is stale): skipped.
+            P.for_each_cell([&](const Point<dim> &, double, const bool eroded,
+                                const std::vector<QuadraturePointState<dim> *> &points) {
+              if (!eroded)
+                for (const auto *q : points)
+                  for (const auto &ab : implex_index)
+                    implex_error =
+                      std::max(implex_error, std::abs(q->state[ab.first] - q->state[ab.second]));
+            });
+            implex_error     = Utilities::MPI::max(implex_error, comm);
+            max_implex_error = std::max(max_implex_error, implex_error);
+            if (implex_error > implex_tol)
+              {
+                if (h > min_step * end_time * (1. + 1e-9))
+                  {
+                    ++implex_rejections;
+                    dt = std::max(min_step * end_time, h * std::max(0.1, 0.7 * implex_tol / implex_error));
+                    if (verbose)
+                      pout << "  step at t = " << t_new << " rejected: IMPL-EX error " << implex_error
+                           << " > " << implex_tol << "; retried with " << dt / end_time << std::endl;
+                    continue;
+                  }
+                ++implex_forced;
+              }
+          }
+
         // Converged: external work by the trapezoidal rule, commit.
         {
           VectorType dU(u);
@@ -493,15 +677,22 @@ namespace fracas
         f_conv  = f_int;
         dt_prev = h;
         t       = t_new;
+        lambda_conv = lambda_step;
         write_row(t, iters, lin, res, cuts_this_step);
         cuts_this_step = 0;
+        if (lambda_final)
+          t = end_time; // the prescribed displacements are reached: the run ends
         if (t >= next_frame_t * (1. - 1e-9) || t >= end_time * (1. - 1e-12))
           {
             write_frame(t);
             while (next_frame_t <= t * (1. + 1e-9))
               next_frame_t += end_time / std::max(1u, output.vtu_frames);
           }
-        if (iters <= growth_iters)
+        if (implex_tol > 0.)
+          dt = std::max(min_step * end_time,
+                        std::min(max_step * end_time,
+                                 h * (implex_error > 0. ? std::min(1.5, 0.7 * implex_tol / implex_error) : 1.5)));
+        else if (iters <= growth_iters)
           dt = std::min(max_step * end_time, 1.5 * dt);
 
         const auto now = std::chrono::steady_clock::now();
@@ -529,7 +720,20 @@ namespace fracas
     summary.set("max_newton_iterations_in_a_step", max_iters_step);
     summary.set("cutbacks", cutbacks_total);
     summary.set("nonlocal_pre_passes", nonlocal_passes);
+    if (implex_tol > 0.)
+      {
+        summary.set("implex_error_tolerance", implex_tol);
+        summary.set("implex_rejections", implex_rejections);
+        summary.set("implex_forced_accepts", implex_forced);
+        summary.set("implex_error_max", max_implex_error);
+      }
     summary.set("end_time", end_time);
+    if (opening_control)
+      {
+        summary.set("control", "opening");
+        summary.set("load_factor_reached", lambda_conv);
+        summary.set("opening_reached", opening(u_conv));
+      }
     summary.set("qp_updates", Utilities::MPI::sum(qp_updates, comm));
     summary.set("eroded_cells", P.n_eroded_cells());
     summary.set("energy_balance_error", energy_error);

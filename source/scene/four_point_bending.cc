@@ -11,11 +11,18 @@
 // Boundaries: left 0, right 1, bottom 2, top 3 (outside the patches), load 4 (both loading
 // plates), support_left 5, support_right 6. A typical .prm: support_left fixed in x and y,
 // support_right fixed in y, load prescribed y displacement (downwards): statically determinate.
-// Probes: load_point (left loading point), midspan_bottom.
+// Probes: load_point (left loading point), midspan_bottom, opening_left / opening_right (bottom,
+// 5 mm outside the loading plates: the opening for Quasi-static newton/Control = opening).
 //
 // postprocess(): forces in the history are per unit thickness (plane stress); the metrics give
 // the crack zone: the x extent of the cells whose largest damage variable exceeds 0.5 and the
-// position of the most damaged cell; damage_cells.csv (x, y, damage) for contour plots.
+// position of the most damaged cell; damage_cells.csv (x, y, damage, dissipated) for contour
+// plots, where dissipated is the cell's dissipated energy (J per unit thickness: the points'
+// dissipated energy densities times h_e^2 / n_points, exact for the rectangular cells of this mesh
+// with the 2 x 2 Gauss rule). The metrics split the dissipation between the cracked cells (largest
+// damage > 0.9) and the rest (diffuse damage), and give the width in cells of each of the two
+// widest crack columns at mid-depth (cells with damage > 0.9 in the middle row, grouped into
+// contiguous runs), to tell a crack band one element wide from a wider one.
 #include <deal.II/base/utilities.h>
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/tria.h>
@@ -138,7 +145,15 @@ namespace fracas
       a.location[1] = depth;
       b.name        = "midspan_bottom";
       b.location[0] = 0.5 * length;
-      return {a, b};
+      // The bottom nodes nearest 5 mm outside the loading plates (x_load - plate/2 - 5 mm and
+      // symmetric): their x-displacement difference is the elongation of the bottom fibre over
+      // the constant-moment zone and both cracks (Quasi-static newton/Control = opening).
+      Probe<dim> c, d;
+      c.name        = "opening_left";
+      c.location[0] = x_load() - 0.5 * plate - 5e-3;
+      d.name        = "opening_right";
+      d.location[0] = length - c.location[0];
+      return {a, b, c, d};
     }
     void postprocess(const SolidProblem<dim> &P, Json &metrics) const override
     {
@@ -149,16 +164,20 @@ namespace fracas
       for (unsigned int s = 0; s < names.size(); ++s)
         if (names[s].rfind("damage ", 0) == 0 && names[s].find("surface") == std::string::npos)
           damage_index.push_back(s);
-      std::vector<double> local; // x, y, damage per cell
-      P.for_each_cell([&](const Point<dim> &c, double, bool eroded,
+      std::vector<double> local; // x, y, damage, dissipated per cell
+      P.for_each_cell([&](const Point<dim> &c, double h_e, bool eroded,
                           const std::vector<QuadraturePointState<dim> *> &pts) {
-        double w = eroded ? 1. : 0.;
+        double w = eroded ? 1. : 0., D = 0.;
         for (const auto *p : pts)
-          for (const unsigned int s : damage_index)
-            w = std::max(w, p->state[s]);
+          {
+            for (const unsigned int s : damage_index)
+              w = std::max(w, p->state[s]);
+            D += p->dissipated_energy;
+          }
         local.push_back(c[0]);
         local.push_back(c[1]);
         local.push_back(w);
+        local.push_back(pts.empty() ? 0. : D * h_e * h_e / pts.size());
       });
       const auto all = Utilities::MPI::all_gather(P.comm, local);
       double     x_min = 1e300, x_max = -1e300, w_max = -1, x_at_max = 0, y_at_max = 0;
@@ -167,13 +186,20 @@ namespace fracas
       if (Utilities::MPI::this_mpi_process(P.comm) == 0)
         {
           out.open(P.output_directory + "/damage_cells.csv");
-          out << "x,y,damage\n";
+          out << "x,y,damage,dissipated\n";
         }
+      double D_cracked = 0., D_other = 0.;
+      std::vector<std::pair<double, double>> middle_row; // (x, damage) of the cells at mid-depth
+      const long   ny = std::max(1L, std::lround(depth / h)); // the rows of create_mesh()
+      const double dy = depth / ny;
       for (const auto &v : all)
-        for (std::size_t i = 0; i + 2 < v.size(); i += 3)
+        for (std::size_t i = 0; i + 3 < v.size(); i += 4)
           {
             if (out.is_open())
-              out << v[i] << ',' << v[i + 1] << ',' << v[i + 2] << '\n';
+              out << v[i] << ',' << v[i + 1] << ',' << v[i + 2] << ',' << v[i + 3] << '\n';
+            (v[i + 2] > 0.9 ? D_cracked : D_other) += v[i + 3];
+            if (std::lround(v[i + 1] / dy - 0.5) == ny / 2) // the row at (or just above) mid-depth
+              middle_row.emplace_back(v[i], v[i + 2]);
             if (v[i + 2] > 0.5)
               {
                 ++n_damaged;
@@ -187,6 +213,26 @@ namespace fracas
                 y_at_max = v[i + 1];
               }
           }
+      // Crack widths at mid-depth: contiguous runs of cells with damage > 0.9 along x.
+      std::sort(middle_row.begin(), middle_row.end());
+      std::vector<unsigned int> runs;
+      unsigned int              run = 0;
+      for (const auto &xw : middle_row)
+        if (xw.second > 0.9)
+          ++run;
+        else if (run > 0)
+          {
+            runs.push_back(run);
+            run = 0;
+          }
+      if (run > 0)
+        runs.push_back(run);
+      std::sort(runs.rbegin(), runs.rend());
+      metrics.set("dissipated_cracked_cells", D_cracked); // J per unit thickness
+      metrics.set("dissipated_other_cells", D_other);
+      metrics.set("cracks_at_mid_depth", static_cast<unsigned long>(runs.size()));
+      metrics.set("widest_crack_cells", runs.empty() ? 0UL : static_cast<unsigned long>(runs[0]));
+      metrics.set("second_crack_cells", runs.size() < 2 ? 0UL : static_cast<unsigned long>(runs[1]));
       metrics.set("thickness", thickness);
       metrics.set("element_size_target", h);
       metrics.set("x_support", x_support());

@@ -5,3 +5,6 @@ fracas_add_script_test(input_four_point_bending_robustness ${CMAKE_CURRENT_SOURC
 # IMPL-EX (the prm's default): coarse mesh to 0.5 mm without exit 3, and the brittle beam through
 # its snap-back to the failure of the section.
 fracas_add_script_test(regression_four_point_bending_implex ${CMAKE_CURRENT_SOURCE_DIR}/implex.py "regression;fast")
+# Indirect displacement control (Quasi-static newton/Control = opening): the brittle beam's
+# snap-back is followed (the plate displacement falls after the peak); refusals.
+fracas_add_script_test(regression_four_point_bending_opening ${CMAKE_CURRENT_SOURCE_DIR}/opening.py "regression;fast")

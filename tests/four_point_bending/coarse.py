@@ -45,7 +45,7 @@ if rc == 0:
     with open(os.path.join(out, "damage_cells.csv")) as f:
         next(f)
         for line in f:
-            x, y, w = map(float, line.split(","))
+            x, y, w = map(float, line.split(",")[:3])
             cols.setdefault(round(x, 7), []).append(w)
     cracks = [x for x, ws in cols.items() if sum(1 for w in ws if w > 0.5) >= 0.5 * len(ws)]
     print("crack columns at x =", ", ".join("%.2f mm" % (x * 1e3) for x in sorted(cracks)))

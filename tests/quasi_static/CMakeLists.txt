@@ -10,3 +10,6 @@ fracas_add_script_test(mpi_quasi_static ${CMAKE_CURRENT_SOURCE_DIR}/mpi_equality
 add_test(NAME quasi_static_accepts_corotational
   COMMAND sh -c "rm -rf ${CMAKE_CURRENT_BINARY_DIR}/corot_out; out=$($<TARGET_FILE:fracas> ${CMAKE_CURRENT_SOURCE_DIR}/patch.prm --output-dir ${CMAKE_CURRENT_BINARY_DIR}/corot_out --set 'Finite elements/Kinematics=corotational' 2>&1); rc=$?; echo \"$out\" | tail -5; echo rc=$rc; test $rc -eq 0 && grep -q '\"status\": *\"ok\"' ${CMAKE_CURRENT_BINARY_DIR}/corot_out/summary.json")
 set_tests_properties(quasi_static_accepts_corotational PROPERTIES LABELS "input;fast")
+# Adaptive load steps on the IMPL-EX error (Quasi-static newton/IMPL-EX error tolerance): the bar
+# converges to the implicit dissipation and the strength as the tolerance shrinks.
+fracas_add_script_test(regression_quasi_static_implex_adaptive ${CMAKE_CURRENT_SOURCE_DIR}/implex_adaptive.py "regression;fast")
