@@ -9,7 +9,7 @@ results/four_point_bending_<method>.png (load-displacement, the three meshes ove
 results/four_point_bending_damage.png (damage contours) and results/four_point_bending.md.
 
     /usr/bin/python3 scripts/four_point_bending.py [--fracas build/fracas] [--meshes coarse,medium,fine]
-        [--methods none,rescaling,staggered_nonlocal] [--end-displacement 5e-4] [--step-mm 0.00125]
+        [--methods none,rescaling,staggered_nonlocal] [--end-displacement 5e-4] [--step-mm 0.0003125]
         [--out output/fpb] [--set "Section/Param=value" ...]
 
 The load step is --step-mm (absolute, the same on every mesh and end displacement); the stress
@@ -71,7 +71,8 @@ def main():
     ap.add_argument("--meshes", default="coarse,medium,fine")
     ap.add_argument("--methods", default="none,rescaling,staggered_nonlocal")
     ap.add_argument("--end-displacement", type=float, default=5e-4, help="m")
-    ap.add_argument("--step-mm", type=float, default=0.00125, help="load step (mm)")
+    ap.add_argument("--step-mm", type=float, default=0.0003125,
+                    help="load step (mm); 0.0003125: the step of results/four_point_bending.md (IMPL-EX is step-converged to about 1 %% there except the fine rescaling peak)")
     ap.add_argument("--out", default=os.path.join(ROOT, "output", "four_point_bending_study"))
     ap.add_argument("--results", default=os.path.join(ROOT, "results"))
     ap.add_argument("--set", action="append", default=[], help="extra --set for every run")
