@@ -392,9 +392,17 @@ namespace fracas
             w[d] = std::min(1., std::max(0., w[d]));
           }
       // Residual stiffness (issue 5): a fully damaged direction keeps this fraction; 0: no cap.
-      if (prm.residual_stiffness > 0.)
+      // With rescaling the fraction is scaled by a = h_e / h_ref: a broken element of size h_e
+      // opened by delta then carries the residual stress r E delta / h_ref on every mesh (an
+      // unscaled cap gives r E delta / h_e, a traction and an energy that grow as the mesh is
+      // refined: 11 % less dissipation from N = 40 to N = 160 on the crack-band bar,
+      // results/four_point_bending.md).
+      const double residual =
+        prm.residual_stiffness * (prm.regularization == Regularization::rescaling ? a : 1.);
+      const double cap = residual > 0. ? std::max(0., 1. - residual) : 1.;
+      if (residual > 0.)
         for (int d = 0; d < 3; ++d)
-          w[d] = std::min(w[d], 1. - prm.residual_stiffness);
+          w[d] = std::min(w[d], cap);
       state[failed_fraction] = failure_fraction;
       for (int d = 0; d < 3; ++d)
         state[damage_variable + d] = w[d];
@@ -417,7 +425,6 @@ namespace fracas
           const double    dt_n  = committed[implex_previous_step];
           const double    ratio = dt_n > 0. && time_step > 0. ? time_step / dt_n : 0.;
           Eigen::Vector3d w_x   = w_n + ratio * (w_n - w_nm1);
-          const double    cap   = prm.residual_stiffness > 0. ? 1. - prm.residual_stiffness : 1.;
           for (int d = 0; d < 3; ++d)
             w_x[d] = std::min(cap, std::max(w_n[d], w_x[d]));
           Eigen::Matrix3d Qc = Eigen::Matrix3d::Identity();
