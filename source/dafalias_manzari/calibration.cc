@@ -7,6 +7,7 @@
 
 #include <Eigen/SVD>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -80,13 +81,49 @@ namespace fracas
           }
       }
 
-      Parameters with(const Parameters &base, const std::vector<unsigned int> &idx, const double *const *x)
+      /** The optimizer's variables of one step: free constants of θ, except that with the CSL
+          reference variables the slots of e0_c and λ_c hold e_c(p1) and the drop
+          Δe_c = e_c(p1) - e_c(p2) > 0. (Δe_c rather than e_c(p2): the central difference of eq.
+          3.23 steps each variable by 1 % of its value, which for e_c(p2) ≈ 0.8 is more than the
+          drop itself, ≈ 0.016 in Case 12b, and would cross λ_c < 0.) */
+      struct Variables
       {
-        Parameters p = base;
-        for (unsigned int k = 0; k < idx.size(); ++k)
-          p[idx[k]] = x[k][0];
-        return p;
-      }
+        std::vector<unsigned int> free;
+        int                       k_e0c = -1, k_lambda = -1; // positions of e_c(p1), e_c(p2) in x
+        CriticalStateLineMap      csl;
+
+        Parameters to_parameters(const Parameters &base, const double *const *x) const
+        {
+          Parameters p = base;
+          for (unsigned int k = 0; k < free.size(); ++k)
+            if (int(k) != k_e0c && int(k) != k_lambda)
+              p[free[k]] = x[k][0];
+          if (k_e0c >= 0) // after ξ, which the map uses
+            csl.from_reference(x[k_e0c][0], x[k_e0c][0] - x[k_lambda][0], p);
+          return p;
+        }
+        std::vector<double> from_parameters(const Parameters &p) const
+        {
+          std::vector<double> x(free.size());
+          for (unsigned int k = 0; k < free.size(); ++k)
+            x[k] = p[free[k]];
+          if (k_e0c >= 0)
+            {
+              const auto ec = csl.to_reference(p);
+              x[k_e0c]      = ec[0];
+              x[k_lambda]   = ec[0] - ec[1];
+            }
+          return x;
+        }
+        std::string name(const unsigned int k, const std::vector<std::string> &names) const
+        {
+          if (int(k) == k_e0c)
+            return "e_c(" + std::to_string(int(csl.p1)) + "kPa)";
+          if (int(k) == k_lambda)
+            return "de_c(" + std::to_string(int(csl.p1)) + "-" + std::to_string(int(csl.p2)) + "kPa)";
+          return names[k];
+        }
+      };
 
       /** The residual of eqs. 3.18-3.20 as a Ceres functor over the free constants. */
       struct Objective
@@ -94,7 +131,7 @@ namespace fracas
         const Parameters                 *base;
         const IntegratorSettings         *settings;
         const std::vector<DatabaseEntry> *db;
-        std::vector<unsigned int>         free;
+        Variables                         vars;
         unsigned int                     *simulations;
         // The simulations are deterministic, and Ceres evaluates the central-difference Jacobian
         // at a point twice per accepted LM step (observed: 2(2P + 1) + 1 functor calls per
@@ -105,8 +142,8 @@ namespace fracas
 
         bool operator()(double const *const *x, double *res) const
         {
-          std::vector<double> key(free.size());
-          for (unsigned int k = 0; k < free.size(); ++k)
+          std::vector<double> key(vars.free.size());
+          for (unsigned int k = 0; k < vars.free.size(); ++k)
             key[k] = x[k][0];
           for (const auto &m : memo)
             if (m.first == key)
@@ -115,7 +152,7 @@ namespace fracas
                 std::copy(m.second.begin(), m.second.end(), res);
                 return true;
               }
-          const Parameters p = with(*base, free, x);
+          const Parameters p = vars.to_parameters(*base, x);
           if (!p.check().empty())
             return false;
           std::vector<double> r;
@@ -123,7 +160,7 @@ namespace fracas
           if (!residuals(p, *settings, *db, "training", r))
             return false;
           std::copy(r.begin(), r.end(), res);
-          if (memo.size() >= 4 * free.size() + 4)
+          if (memo.size() >= 4 * vars.free.size() + 4)
             memo.erase(memo.begin());
           memo.emplace_back(key, r);
           return true;
@@ -146,11 +183,15 @@ namespace fracas
         std::ostream                         *out;
         unsigned int                          step;
         const std::vector<std::string>       *names;
+        const Variables                      *vars;
         const std::vector<double>            *x;
         const unsigned int                   *simulations;
         std::chrono::steady_clock::time_point t0;
+        std::vector<double>                   last_accepted; // x after the latest successful iteration
         ceres::CallbackReturnType operator()(const ceres::IterationSummary &s) override
         {
+          if (s.step_is_successful || s.iteration == 0)
+            last_accepted = *x;
           if (out)
             {
               *out << "step " << step << " iteration " << s.iteration << " f " << s.cost << " |g| "
@@ -158,7 +199,7 @@ namespace fracas
                    << *simulations << " wall "
                    << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s:";
               for (unsigned int k = 0; k < names->size(); ++k)
-                *out << ' ' << (*names)[k] << '=' << (*x)[k];
+                *out << ' ' << vars->name(k, *names) << '=' << (*x)[k];
               *out << std::endl;
             }
           return ceres::SOLVER_CONTINUE;
@@ -173,6 +214,31 @@ namespace fracas
         return 0.5 * f;
       }
     } // namespace
+
+    // Eq. 3.8 at the two reference pressures: e_c(p_k) = e0_c - λ_c a_k, a_k = (p_k/p_at)^ξ.
+    std::array<double, 2> CriticalStateLineMap::to_reference(const Parameters &t) const
+    {
+      return {{t.e0_c - t.lambda_c * std::pow(p1 / t.p_at, t.xi), t.e0_c - t.lambda_c * std::pow(p2 / t.p_at, t.xi)}};
+    }
+
+    void CriticalStateLineMap::from_reference(const double ec1, const double ec2, Parameters &t) const
+    {
+      const double a1 = std::pow(p1 / t.p_at, t.xi), a2 = std::pow(p2 / t.p_at, t.xi);
+      t.lambda_c      = (ec1 - ec2) / (a2 - a1);
+      t.e0_c          = ec1 + t.lambda_c * a1;
+    }
+
+    std::array<std::array<double, 3>, 2> CriticalStateLineMap::jacobian(const Parameters &t) const
+    {
+      std::array<std::array<double, 3>, 2> d;
+      const double                         p[2] = {p1, p2};
+      for (int k = 0; k < 2; ++k)
+        {
+          const double a = std::pow(p[k] / t.p_at, t.xi);
+          d[k]           = {{1., -a, -t.lambda_c * a * std::log(p[k] / t.p_at)}};
+        }
+      return d;
+    }
 
     bool residuals(const Parameters &theta, const IntegratorSettings &settings, const std::vector<DatabaseEntry> &db,
                    const std::string &set, std::vector<double> &r)
@@ -305,11 +371,22 @@ namespace fracas
               if (std::find(all_free.begin(), all_free.end(), free.back()) == all_free.end())
                 all_free.push_back(free.back());
             }
-          std::vector<double> x(free.size());
-          for (unsigned int k = 0; k < free.size(); ++k)
-            x[k] = rep.calibrated[free[k]];
+          Variables vars;
+          vars.free = free;
+          vars.csl  = options.csl;
+          if (options.csl_reference_variables)
+            {
+              const auto ie = std::find(free.begin(), free.end(), Parameters::index("e0_c"));
+              const auto il = std::find(free.begin(), free.end(), Parameters::index("lambda_c"));
+              if (ie != free.end() && il != free.end())
+                {
+                  vars.k_e0c    = ie - free.begin();
+                  vars.k_lambda = il - free.begin();
+                }
+            }
+          std::vector<double> x = vars.from_parameters(rep.calibrated);
 
-          auto *obj = new Objective{&rep.calibrated, &settings, &db, free, &rep.simulations};
+          auto *obj = new Objective{&rep.calibrated, &settings, &db, vars, &rep.simulations};
           ceres::NumericDiffOptions nd;
           nd.relative_step_size = options.relative_fd_step;
           auto *cost = new ceres::DynamicNumericDiffCostFunction<Objective, ceres::CENTRAL>(obj, ceres::TAKE_OWNERSHIP, nd);
@@ -323,8 +400,13 @@ namespace fracas
           problem.AddResidualBlock(cost, nullptr, blocks);
           for (unsigned int k = 0; k < free.size(); ++k)
             {
-              problem.SetParameterLowerBound(blocks[k], 0, options.lower[free[k]]);
-              problem.SetParameterUpperBound(blocks[k], 0, options.upper[free[k]]);
+              double lo = options.lower[free[k]], hi = options.upper[free[k]];
+              if (int(k) == vars.k_e0c)
+                lo = options.csl_bounds[0], hi = options.csl_bounds[1];
+              else if (int(k) == vars.k_lambda)
+                lo = options.csl_drop_bounds[0], hi = options.csl_drop_bounds[1];
+              problem.SetParameterLowerBound(blocks[k], 0, lo);
+              problem.SetParameterUpperBound(blocks[k], 0, hi);
             }
           ceres::Solver::Options so;
           so.trust_region_strategy_type   = ceres::LEVENBERG_MARQUARDT;
@@ -332,8 +414,8 @@ namespace fracas
           so.max_num_iterations           = options.max_iterations;
           so.initial_trust_region_radius  = options.initial_trust_region_radius;
           so.gradient_tolerance           = options.c2; // eq. 3.24 C2
-          so.function_tolerance           = 1e-10;
-          so.parameter_tolerance          = 1e-10;
+          so.function_tolerance           = options.function_tolerance;
+          so.parameter_tolerance          = options.parameter_tolerance;
           so.minimizer_progress_to_stdout = options.verbose;
           so.num_threads                  = 1;
           // Plain bounded LM: candidates are projected onto the bounds. Ceres's default projected
@@ -348,6 +430,7 @@ namespace fracas
           progress.out         = options.log;
           progress.step        = rep.cost_per_step.size() + 1;
           progress.names       = &step.free;
+          progress.vars        = &vars;
           progress.x           = &x;
           progress.simulations = &rep.simulations;
           progress.t0          = std::chrono::steady_clock::now();
@@ -356,11 +439,18 @@ namespace fracas
           ceres::Solver::Summary summary;
           // The functor reads rep.calibrated for the fixed constants; x holds the free ones.
           ceres::Solve(so, &problem, &summary);
-          for (unsigned int k = 0; k < free.size(); ++k)
-            rep.calibrated[free[k]] = x[k];
+          if (summary.termination_type == ceres::FAILURE && !progress.last_accepted.empty())
+            x = progress.last_accepted; // Ceres restores the start on failure; keep the progress made
+          {
+            std::vector<const double *> xp;
+            for (auto &v : x)
+              xp.push_back(&v);
+            rep.calibrated = vars.to_parameters(rep.calibrated, xp.data());
+          }
           rep.iterations += summary.iterations.size();
           rep.cost_per_step.push_back(summary.final_cost);
           rep.hit_iteration_cap.push_back(summary.termination_type == ceres::NO_CONVERGENCE);
+          rep.termination.push_back(summary.message);
           std::ostringstream o;
           o << "step " << rep.cost_per_step.size() << " (";
           for (unsigned int k = 0; k < step.free.size(); ++k)
@@ -369,7 +459,9 @@ namespace fracas
             << " iterations, " << summary.message << ", " << obj->memo_hits << " repeated evaluations from the memo"
             << (rep.hit_iteration_cap.back() ? " [ITERATION CAP HIT: not converged]" : "") << "; result:";
           for (unsigned int k = 0; k < free.size(); ++k)
-            o << ' ' << step.free[k] << '=' << x[k];
+            o << ' ' << vars.name(k, step.free) << '=' << x[k];
+          if (vars.k_e0c >= 0)
+            o << " (e0_c=" << rep.calibrated.e0_c << " lambda_c=" << rep.calibrated.lambda_c << ")";
           rep.step_summaries.push_back(o.str());
           if (options.log)
             *options.log << o.str() << std::endl;

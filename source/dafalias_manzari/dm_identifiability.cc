@@ -22,6 +22,7 @@
 #include <fstream>
 #include <iostream>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <tuple>
 
@@ -32,13 +33,13 @@ int main(int argc, char **argv)
   if (argc < 2)
     {
       std::cerr << "usage: dm_identifiability OUTPUT_DIR [--quick] [--stol S] [--max-iterations N] [--steps N] "
-                   "[--every N] [--check-fd]\n";
+                   "[--every N] [--function-tolerance F] [--parameter-tolerance P] [--legacy] [--check-fd]\n";
       return 2;
     }
   const std::string out      = argv[1];
-  bool              quick    = false, check_fd = false;
-  double            stol     = 1e-7;
-  unsigned int      max_it   = 12, n_steps = 40, every = 2;
+  bool              quick    = false, check_fd = false, legacy = false;
+  double            stol     = 1e-7, ftol_rel = 1e-6, ptol_rel = 1e-6;
+  unsigned int      max_it   = 100, n_steps = 40, every = 2;
   for (int a = 2; a < argc; ++a)
     {
       const std::string k = argv[a];
@@ -59,6 +60,12 @@ int main(int argc, char **argv)
         n_steps = std::stoul(next());
       else if (k == "--every")
         every = std::stoul(next());
+      else if (k == "--function-tolerance")
+        ftol_rel = std::stod(next());
+      else if (k == "--parameter-tolerance")
+        ptol_rel = std::stod(next());
+      else if (k == "--legacy")
+        legacy = true;
       else
         {
           std::cerr << "dm_identifiability: unknown option " << k << "\n";
@@ -190,6 +197,11 @@ int main(int argc, char **argv)
   CalibrationOptions opt = default_options();
   if (quick)
     opt.steps = {{{"M", "h0"}}};
+  // The start: ±20 % on every calibrated constant, signs drawn in the order of the legacy steps
+  // (so the start equals session 3's except where that one was clipped). A perturbation that
+  // would leave the bounds takes the other sign instead of being clipped onto the bound (c_h:
+  // 1.21 × 1.2 = 1.452 > 1.22 -> 1.21 × 0.8 = 0.968); the c_h bound stays, since 1/c_h should
+  // exceed the void ratios of the data (e up to 0.84 here, so c_h < 1.19 already for most of it).
   Parameters                        start = truth;
   std::uniform_int_distribution<int> coin(0, 1);
   for (const auto &step : opt.steps)
@@ -198,9 +210,30 @@ int main(int argc, char **argv)
         const unsigned int i = Parameters::index(n);
         if (start[i] != truth[i])
           continue; // already perturbed in an earlier step
-        const double s = coin(rng) ? 1.2 : 0.8;
-        start[i]       = std::min(std::max(truth[i] * s, opt.lower[i]), opt.upper[i]);
+        double s = coin(rng) ? 1.2 : 0.8;
+        if (legacy)
+          start[i] = std::min(std::max(truth[i] * s, opt.lower[i]), opt.upper[i]);
+        else
+          {
+            if (truth[i] * s > opt.upper[i] || truth[i] * s < opt.lower[i])
+              s = 2. - s; // reflect the sign
+            start[i] = truth[i] * s;
+          }
       }
+  if (!legacy && !quick)
+    {
+      // The CSL in the variables e_c(100 kPa), e_c(300 kPa) (CriticalStateLineMap), ξ held at its
+      // start value until the last step frees it; the second step calibrates the plastic modulus
+      // and dilatancy; the third step all 12 jointly.
+      opt.csl_reference_variables = true;
+      opt.csl.p1                  = 100.;
+      opt.csl.p2                  = 300.;
+      opt.steps = {{{"G0", "M", "lambda_c", "e0_c"}},
+                   {{"h0", "c_h", "n_b", "A0", "n_d"}},
+                   {{"G0", "nu", "M", "c", "lambda_c", "e0_c", "xi", "h0", "c_h", "n_b", "A0", "n_d"}}};
+      opt.function_tolerance  = ftol_rel;
+      opt.parameter_tolerance = ptol_rel;
+    }
   std::ofstream progress(out + "/progress.log");
   progress << "STOL " << stol << ", " << n_steps << " strain steps per test, every " << every
            << "th step a data point, at most " << max_it << " LM iterations per step\n";
@@ -245,6 +278,50 @@ int main(int argc, char **argv)
         pairs.emplace_back(std::abs(corr[i][j]), i, j);
   std::sort(pairs.rbegin(), pairs.rend());
 
+  // The CSL in the optimizer's variables: (e_c(p1), e_c(p2), ξ) in place of (e0_c, λ_c, ξ).
+  // Cov_y = A Cov_θ A^T with A = d y / d θ (CriticalStateLineMap::jacobian); Cov_θ from the
+  // standard errors and correlations of all 15 constants above.
+  std::ostringstream csl_text;
+  {
+    const CriticalStateLineMap map = opt.csl;
+    const unsigned int         ie = Parameters::index("e0_c"), il = Parameters::index("lambda_c"),
+                       ix = Parameters::index("xi");
+    const unsigned int idx[3] = {ie, il, ix};
+    double             C[3][3];
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        C[a][b] = corr[idx[a]][idx[b]] * se_all[idx[a]] * se_all[idx[b]];
+    const auto d = map.jacobian(rep.calibrated);
+    double     A[3][3] = {{d[0][0], d[0][1], d[0][2]}, {d[1][0], d[1][1], d[1][2]}, {0, 0, 1}};
+    double     Cy[3][3];
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        {
+          Cy[a][b] = 0;
+          for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j)
+              Cy[a][b] += A[a][i] * C[i][j] * A[b][j];
+        }
+    const auto        yt = map.to_reference(truth), ys = map.to_reference(start), yc = map.to_reference(rep.calibrated);
+    const std::string nm[3] = {"e_c(" + std::to_string(int(map.p1)) + " kPa)", "e_c(" + std::to_string(int(map.p2)) + " kPa)", "xi"};
+    const double      tv[3] = {yt[0], yt[1], truth.xi}, sv[3] = {ys[0], ys[1], start.xi},
+                 cv[3] = {yc[0], yc[1], rep.calibrated.xi};
+    std::ofstream f(out + "/dafalias_manzari_csl_variables.csv");
+    f.precision(8);
+    f << "variable,true,start,calibrated,std_error,corr_with_ec1,corr_with_ec2,corr_with_xi\n";
+    csl_text << "CSL variables (true, start, calibrated, se):";
+    for (int a = 0; a < 3; ++a)
+      {
+        f << nm[a] << ',' << tv[a] << ',' << sv[a] << ',' << cv[a] << ',' << std::sqrt(Cy[a][a]);
+        for (int b = 0; b < 3; ++b)
+          f << ',' << Cy[a][b] / std::sqrt(Cy[a][a] * Cy[b][b]);
+        f << "\n";
+        csl_text << "  " << nm[a] << ' ' << tv[a] << ' ' << sv[a] << ' ' << cv[a] << ' ' << std::sqrt(Cy[a][a]);
+      }
+    csl_text << "; correlations e_c1/e_c2 " << Cy[0][1] / std::sqrt(Cy[0][0] * Cy[1][1]) << ", e_c1/xi "
+             << Cy[0][2] / std::sqrt(Cy[0][0] * Cy[2][2]) << ", e_c2/xi " << Cy[1][2] / std::sqrt(Cy[1][1] * Cy[2][2]);
+  }
+
   // --- 3. outputs ---------------------------------------------------------------------------
   {
     std::ofstream c(out + "/dafalias_manzari.csv");
@@ -276,13 +353,14 @@ int main(int argc, char **argv)
   s << "residuals " << rep.n_residuals << " (training)\n";
   s << "f training: start " << rep.f_start << " calibrated " << rep.f_final << "\n";
   s << "f verification: start " << rep.f_verification_start << " calibrated " << rep.f_verification_final << "\n";
-  for (const auto &l : rep.step_summaries)
-    s << l << "\n";
+  for (unsigned int k = 0; k < rep.step_summaries.size(); ++k)
+    s << rep.step_summaries[k] << "\n  stopped by: " << (rep.hit_iteration_cap[k] ? "ITERATION CAP" : rep.termination[k]) << "\n";
   s << "strongest correlations (all 15 in J^T W J, calibrated pairs):";
   for (unsigned int k = 0; k < std::min<std::size_t>(8, pairs.size()); ++k)
     s << ' ' << Parameters::names()[std::get<1>(pairs[k])] << '/' << Parameters::names()[std::get<2>(pairs[k])] << ' '
       << corr[std::get<1>(pairs[k])][std::get<2>(pairs[k])];
   s << "\n";
+  s << csl_text.str() << "\n";
   s << "settings: STOL " << stol << ", " << n_steps << " strain steps, data every " << every << ", max "
     << max_it << " LM iterations per step\n";
   s << "LM iterations " << rep.iterations << ", objective evaluations " << rep.simulations << "\n";

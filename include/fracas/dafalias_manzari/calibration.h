@@ -50,6 +50,24 @@ namespace fracas
     std::vector<LabResult> predictions(const Parameters &theta, const IntegratorSettings &settings,
                                        const std::vector<DatabaseEntry> &db);
 
+    /**
+     * Critical-state line (eq. 3.8, e_c = e0_c - λ_c (p/p_at)^ξ) in better-conditioned variables for
+     * the optimizer: the void ratios e_c(p1), e_c(p2) at two reference pressures that span the data.
+     * Tests at 100-300 kPa fix e_c there but hardly its curvature, so (e0_c, λ_c, ξ) slide along a
+     * valley (correlations 0.998-0.99997) while (e_c(p1), e_c(p2)) are nearly independent. At fixed ξ
+     * the map is linear and exact both ways; the reported constants stay e0_c and λ_c.
+     */
+    struct CriticalStateLineMap
+    {
+      double p1 = 100., p2 = 300.; // kPa
+      /** (e_c(p1), e_c(p2)) of θ. */
+      std::array<double, 2> to_reference(const Parameters &theta) const;
+      /** Sets θ.e0_c and θ.λ_c so that e_c(p1) = ec1 and e_c(p2) = ec2 with θ's ξ and p_at. */
+      void from_reference(double ec1, double ec2, Parameters &theta) const;
+      /** d(e_c(p1), e_c(p2)) / d(e0_c, λ_c, ξ): row k = reference pressure k. */
+      std::array<std::array<double, 3>, 2> jacobian(const Parameters &theta) const;
+    };
+
     struct CalibrationStep
     {
       std::vector<std::string> free; // names of the constants calibrated in this step
@@ -66,6 +84,16 @@ namespace fracas
       bool         verbose          = false;
       double       initial_trust_region_radius = 1e4; // Ceres's default
       std::ostream *log             = nullptr; // progress: one line per LM iteration (f, evaluations, constants)
+      // Ceres's relative tolerances on the cost change and the step (besides eq. 3.24's C1, C2).
+      double       function_tolerance  = 1e-10;
+      double       parameter_tolerance = 1e-10;
+      // If set, a step that frees both e0_c and lambda_c optimizes e_c(p1) and the drop
+      // Δe_c = e_c(p1) - e_c(p2) in their place (CriticalStateLineMap), bounded by csl_bounds and
+      // csl_drop_bounds; θ's own bounds on e0_c, λ_c are then not imposed.
+      bool                  csl_reference_variables = false;
+      CriticalStateLineMap  csl;
+      std::array<double, 2> csl_bounds      = {{0.3, 1.3}};
+      std::array<double, 2> csl_drop_bounds = {{1e-5, 0.5}};
     };
     /** Bounds: a broad physically admissible box around Table 3.3's range. */
     CalibrationOptions default_options();
@@ -80,6 +108,7 @@ namespace fracas
       unsigned int n_residuals = 0, iterations = 0, simulations = 0;
       std::vector<std::string> step_summaries;
       std::vector<bool>        hit_iteration_cap; // per step: stopped by max_iterations, not by a tolerance
+      std::vector<std::string> termination;       // per step: Ceres's message (which criterion ended it)
       double       smallest_singular_value = 0;
     };
 
