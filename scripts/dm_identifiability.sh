@@ -17,4 +17,9 @@ O=results/dafalias_manzari_identifiability
 rm -rf $O
 $BIN $O ${2:-} --stol 1e-6 --max-iterations 100 --steps 40 --every 2 --function-tolerance 1e-6 --parameter-tolerance 1e-6
 cp $O/dafalias_manzari.csv results/dafalias_manzari.csv
+# Would a cyclic undrained simple-shear test (10 cycles of +-7.4 kPa at p'0 = 80 kPa) make z_max and
+# c_z identifiable? Standard errors with and without it, at the calibrated point and at the truth
+# (where the residuals are the noise alone).
+$BIN $O/cyclic --cyclic-se $O/dafalias_manzari.csv --cyclic-cycles 10 --stol 1e-6 --steps 40 --every 2
+$BIN $O/cyclic_truth --cyclic-se truth --cyclic-cycles 10 --stol 1e-6 --steps 40 --every 2
 /usr/bin/python3 scripts/dm_plots.py fits $O

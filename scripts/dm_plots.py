@@ -120,11 +120,17 @@ def fits(d, png="results/dafalias_manzari_fits.png", data_label="data (2% noise)
                                             ("y2_data", "y2_start", "y2_calibrated", rr[0]["y2_name"])]):
             A = ax[j][k]
             A.plot(x, [float(r[a]) for r in rr], "k.", ms=3, label=data_label)
-            A.plot(x, [float(r[b]) for r in rr], "b--", lw=1, label="start")
+            A.plot(x, [float(r[b]) for r in rr], "b--", lw=1, label="start (clipped to the axes)")
             A.plot(x, [float(r[c]) for r in rr], "r-", lw=1,
                    label="calibrated" if rr[0]["set"] == "training" else "prediction")
             A.set_ylabel(lab_ if lab_ != "p" else "p' (kPa)")
             A.tick_params(labelsize=7)
+            # Axes fitted to data and calibrated curve; a far-off start is clipped (its direction
+            # still shows), so that the fit itself stays readable.
+            v = [float(r[a]) for r in rr] + [float(r[c]) for r in rr]
+            lo, hi = min(v), max(v)
+            pad = 0.15 * (hi - lo) if hi > lo else 0.05 * abs(hi) + 1e-3
+            A.set_ylim(lo - pad, hi + pad)
         ax[0][k].set_title("%s\n%s e0=%s p0=%s" % (rr[0]["set"], rr[0]["type"].replace("triaxial", "tx"), rr[0]["e0"], rr[0]["p0"]), fontsize=7)
         ax[1][k].set_xlabel("strain (%)", fontsize=7)
     ax[0][0].legend(fontsize=6)

@@ -52,9 +52,38 @@ namespace fracas
         return r;
       }
 
-      /** The two target quantities of eq. 3.20 at a record. */
+      /** Load-controlled cyclic tests: the records at the stress reversals (τ = ±τ_amplitude),
+          one per half cycle, are compared by their half-cycle count (Record::cycle = half
+          cycles / 2), since the number of strain steps per half cycle depends on θ. */
+      bool is_cyclic(const TestType t) { return t == TestType::cyclic_undrained_simple_shear; }
+      std::vector<Record> reversals(const LabResult &m)
+      {
+        std::vector<Record> out;
+        double              last = 0;
+        for (const auto &r : m.records)
+          if (r.cycle > last)
+            {
+              out.push_back(r);
+              last = r.cycle;
+            }
+        return out;
+      }
+      /** The model's reversal record of data record d (by half-cycle count); a model run that
+          stopped earlier (liquefaction) holds its last record. */
+      Record match_cyclic(const LabResult &m, const std::vector<Record> &rev, const Record &d)
+      {
+        for (const auto &r : rev)
+          if (std::lround(2 * r.cycle) == std::lround(2 * d.cycle))
+            return r;
+        return m.records.empty() ? d : m.records.back();
+      }
+
+      /** The two target quantities of eq. 3.20 at a record; cyclic tests: {γ, p/p0} at the
+          reversals (the strain amplitude and the pore-pressure build-up). */
       std::array<double, 2> targets(const Record &r, const DatabaseEntry &e)
       {
+        if (is_cyclic(e.test.type))
+          return {{r.gamma, r.p / e.test.p0}};
         if (is_drained(e.test.type))
           return {{r.q / e.test.p0, r.e}};
         return {{r.q / e.test.p0, r.p / e.test.p0}};
@@ -70,12 +99,14 @@ namespace fracas
             yy[0] += y[0] * y[0];
             yy[1] += y[1] * y[1];
           }
+        const std::vector<Record> rev = is_cyclic(e.test.type) ? reversals(model) : std::vector<Record>();
         for (int k = 0; k < 2; ++k)
           {
             const double sw = std::sqrt(e.weight / std::max(yy[k], 1e-300));
             for (const auto &d : e.data.records)
               {
-                const Record m = interpolate(model, e.test.type, abscissa(d, e.test.type));
+                const Record m = is_cyclic(e.test.type) ? match_cyclic(model, rev, d)
+                                                        : interpolate(model, e.test.type, abscissa(d, e.test.type));
                 r.push_back(sw * (targets(m, e)[k] - targets(d, e)[k]));
               }
           }
@@ -267,8 +298,10 @@ namespace fracas
           LabResult       sampled;
           sampled.completed = model.completed;
           sampled.message   = model.message;
+          const std::vector<Record> rev = is_cyclic(e.test.type) ? reversals(model) : std::vector<Record>();
           for (const auto &d : e.data.records)
-            sampled.records.push_back(interpolate(model, e.test.type, abscissa(d, e.test.type)));
+            sampled.records.push_back(is_cyclic(e.test.type) ? match_cyclic(model, rev, d)
+                                                             : interpolate(model, e.test.type, abscissa(d, e.test.type)));
           out.push_back(sampled);
         }
       return out;

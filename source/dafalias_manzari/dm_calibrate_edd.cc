@@ -9,6 +9,9 @@
 //   --max-iterations N  LM iterations per step (default 15; reaching it is reported)
 //   --radius R          initial LM trust-region radius (default Ceres's 1e4; smaller keeps the
 //                       first steps near a hand-made start instead of on the bounds)
+//   --csl P1,P2         optimize the critical-state line as e_c(P1) and e_c(P1) - e_c(P2) (kPa) in
+//                       steps that free both e0_c and lambda_c (calibration.h CriticalStateLineMap)
+//   --tolerance T       Ceres's relative cost-change and step tolerances (default 1e-10)
 // Writes OUTPUT_DIR/calibration.csv (parameter,start,calibrated,std_error,free), fits.csv (the
 // format of dm_identifiability's fits, read by scripts/dm_plots.py fits), per_test.csv (f of each
 // test at start and at the calibrated constants), correlation.csv, summary.txt and progress.log.
@@ -110,6 +113,17 @@ int main(int argc, char **argv)
             opt.max_iterations = std::stoul(v);
           else if (k == "--radius")
             opt.initial_trust_region_radius = std::stod(v);
+          else if (k == "--csl")
+            {
+              const auto pp = split(v, ',');
+              if (pp.size() != 2 || !(std::stod(pp[0]) > 0) || !(std::stod(pp[1]) > std::stod(pp[0])))
+                throw std::invalid_argument("--csl " + v + ": expected P1,P2 with 0 < P1 < P2 (kPa)");
+              opt.csl_reference_variables = true;
+              opt.csl.p1                  = std::stod(pp[0]);
+              opt.csl.p2                  = std::stod(pp[1]);
+            }
+          else if (k == "--tolerance")
+            opt.function_tolerance = opt.parameter_tolerance = std::stod(v);
           else
             throw std::invalid_argument("unknown option " + k);
         }
@@ -198,8 +212,14 @@ int main(int argc, char **argv)
       s << "database " << dbdir << ", " << db.size() << " tests, " << rep.n_residuals << " training residuals\n";
       s << "f training: start " << rep.f_start << " calibrated " << rep.f_final << "\n";
       s << "f verification: start " << rep.f_verification_start << " calibrated " << rep.f_verification_final << "\n";
-      for (const auto &l : rep.step_summaries)
-        s << l << "\n";
+      for (unsigned int k = 0; k < rep.step_summaries.size(); ++k)
+        s << rep.step_summaries[k] << "\n  stopped by: " << (rep.hit_iteration_cap[k] ? "ITERATION CAP" : rep.termination[k])
+          << "\n";
+      {
+        const CriticalStateLineMap map = opt.csl_reference_variables ? opt.csl : CriticalStateLineMap{100., 400.};
+        const auto                 ec  = map.to_reference(rep.calibrated);
+        s << "calibrated CSL: e_c(" << map.p1 << " kPa) = " << ec[0] << ", e_c(" << map.p2 << " kPa) = " << ec[1] << "\n";
+      }
       s << "LM iterations " << rep.iterations << ", objective evaluations " << rep.simulations << "\n";
       s << "smallest singular value of sqrt(W) J " << sv << "\n";
       s << "strongest correlations:";

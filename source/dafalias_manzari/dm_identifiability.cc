@@ -33,13 +33,15 @@ int main(int argc, char **argv)
   if (argc < 2)
     {
       std::cerr << "usage: dm_identifiability OUTPUT_DIR [--quick] [--stol S] [--max-iterations N] [--steps N] "
-                   "[--every N] [--function-tolerance F] [--parameter-tolerance P] [--legacy] [--check-fd]\n";
+                   "[--every N] [--function-tolerance F] [--parameter-tolerance P] [--legacy] [--check-fd] "
+                   "[--cyclic-se CALIBRATED_CSV [--cyclic-cycles N]]\n";
       return 2;
     }
   const std::string out      = argv[1];
   bool              quick    = false, check_fd = false, legacy = false;
   double            stol     = 1e-7, ftol_rel = 1e-6, ptol_rel = 1e-6;
-  unsigned int      max_it   = 100, n_steps = 40, every = 2;
+  unsigned int      max_it   = 100, n_steps = 40, every = 2, cyclic_cycles = 10;
+  std::string       cyclic_se_csv;
   for (int a = 2; a < argc; ++a)
     {
       const std::string k = argv[a];
@@ -66,6 +68,10 @@ int main(int argc, char **argv)
         ptol_rel = std::stod(next());
       else if (k == "--legacy")
         legacy = true;
+      else if (k == "--cyclic-se")
+        cyclic_se_csv = next();
+      else if (k == "--cyclic-cycles")
+        cyclic_cycles = std::stoul(next());
       else
         {
           std::cerr << "dm_identifiability: unknown option " << k << "\n";
@@ -134,6 +140,107 @@ int main(int argc, char **argv)
     }
   write_database(out + "/edd", db);
   db = read_database(out + "/edd"); // calibrate from what is on disk (the format round trip)
+
+  if (!cyclic_se_csv.empty())
+    {
+      // Would the cyclic undrained simple-shear test make z_max and c_z identifiable? Standard
+      // errors of all 15 constants at the calibrated point of CALIBRATED_CSV (a
+      // dafalias_manzari.csv of this study), from the monotonic training set alone and with a
+      // load-controlled cyclic test added (seed §3.5: ±7.4 kPa at p'0 = 80 kPa, e0 = 0.736;
+      // data: γ and p at each stress reversal, 2 % noise).
+      // CALIBRATED_CSV = "truth": at the generating constants instead, where the residuals are
+      // the noise alone (s² of the cyclic rows is then not inflated by the calibrated model's
+      // misfit of a test it was not trained on).
+      Parameters cal = truth;
+      if (cyclic_se_csv != "truth")
+      {
+        std::ifstream in(cyclic_se_csv);
+        if (!in)
+          throw std::runtime_error("cannot read " + cyclic_se_csv);
+        std::string line;
+        std::getline(in, line);
+        while (std::getline(in, line))
+          {
+            std::stringstream ls(line);
+            std::string       name, v[3];
+            std::getline(ls, name, ',');
+            for (auto &x : v)
+              std::getline(ls, x, ',');
+            cal[Parameters::index(name)] = std::stod(v[2]);
+          }
+      }
+      DatabaseEntry cy;
+      cy.test.type          = TestType::cyclic_undrained_simple_shear;
+      cy.test.e0            = 0.736;
+      cy.test.p0            = 80;
+      cy.test.tau_amplitude = 7.4;
+      cy.test.n_cycles      = cyclic_cycles;
+      cy.test.gamma_step    = 1e-5;
+      cy.test.gamma_stop    = 0.05;
+      cy.set                = "training";
+      cy.source             = "synthetic";
+      cy.name               = "cyclic_undrained_simple_shear";
+      cy.file               = cy.name + ".csv";
+      const auto      tc    = std::chrono::steady_clock::now();
+      const LabResult full  = run_lab_test(truth, set, cy.test);
+      const double    tcyc  = std::chrono::duration<double>(std::chrono::steady_clock::now() - tc).count();
+      double          last  = 0;
+      for (const auto &r0 : full.records)
+        if (r0.cycle > last)
+          {
+            Record r = r0;
+            r.gamma *= 1 + 0.02 * gauss(rng);
+            r.p *= 1 + 0.02 * gauss(rng);
+            cy.data.records.push_back(r);
+            last = r0.cycle;
+          }
+      std::vector<DatabaseEntry> with = db;
+      with.push_back(cy);
+      write_database(out + "/edd_with_cyclic", with);
+      std::vector<unsigned int> all;
+      for (unsigned int i = 0; i < Parameters::n_constants; ++i)
+        all.push_back(i);
+      std::vector<std::vector<double>> c0, c1;
+      double                           sv0 = 0, sv1 = 0;
+      const auto se0 = standard_errors(cal, set, db, all, 1e-2, &sv0, &c0);
+      const auto se1 = standard_errors(cal, set, with, all, 1e-2, &sv1, &c1);
+      std::vector<double> r0, r1;
+      residuals(cal, set, db, "training", r0);
+      residuals(cal, set, with, "training", r1);
+      double f0 = 0, f1 = 0;
+      for (double v : r0)
+        f0 += 0.5 * v * v;
+      for (double v : r1)
+        f1 += 0.5 * v * v;
+      std::ofstream f(out + "/dafalias_manzari_se_with_cyclic.csv");
+      f.precision(6);
+      f << "parameter,at,std_error_monotonic,std_error_with_cyclic,largest_abs_correlation_with_cyclic,with\n";
+      for (unsigned int i = 0; i < Parameters::n_constants; ++i)
+        {
+          double       cm = 0;
+          unsigned int jm = i;
+          for (unsigned int j = 0; j < Parameters::n_constants; ++j)
+            if (j != i && std::isfinite(c1[i][j]) && std::abs(c1[i][j]) > std::abs(cm))
+              cm = c1[i][j], jm = j;
+          f << Parameters::names()[i] << ',' << cal[i] << ',' << se0[i] << ',' << se1[i] << ',' << cm << ','
+            << Parameters::names()[jm] << "\n";
+        }
+      std::ofstream t(out + "/dafalias_manzari_se_with_cyclic.txt");
+      t << "cyclic test: " << cyclic_cycles << " cycles requested, " << full.records.size() << " strain steps, "
+        << cy.data.records.size() << " reversals, last cycle " << (full.records.empty() ? 0. : full.records.back().cycle)
+        << ", " << (full.message.empty() ? "completed" : full.message) << ", " << tcyc << " s wall per run\n";
+      t << "f at this point: monotonic training " << f0 << ", with the cyclic test " << f1 << " (cyclic test alone "
+        << f1 - f0 << ")\n";
+      t << "smallest singular value of sqrt(W) J (15 constants, zero columns removed): monotonic " << sv0
+        << ", with cyclic " << sv1 << "\n";
+      t << "wall seconds " << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << "\n";
+      t.close();
+      std::ifstream back(out + "/dafalias_manzari_se_with_cyclic.txt");
+      std::cout << back.rdbuf();
+      std::ifstream back2(out + "/dafalias_manzari_se_with_cyclic.csv");
+      std::cout << back2.rdbuf();
+      return 0;
+    }
 
   if (check_fd)
     {
@@ -223,13 +330,16 @@ int main(int argc, char **argv)
   if (!legacy && !quick)
     {
       // The CSL in the variables e_c(100 kPa), e_c(300 kPa) (CriticalStateLineMap), ξ held at its
-      // start value until the last step frees it; the second step calibrates the plastic modulus
-      // and dilatancy; the third step all 12 jointly.
+      // start value until the last step frees it. Step 1: strength and CSL (M, e_c), which the
+      // large-strain ends of the tests fix; step 2: the pre-failure response (G0 with the plastic
+      // modulus h0, c_h, n_b and dilatancy A0, n_d, which trade off against it: with G0 in step 1
+      // and h0, c_h at their start, a first attempt pushed G0 onto its upper bound 400, where
+      // one evaluation costs 10x more); step 3: all 12 jointly.
       opt.csl_reference_variables = true;
       opt.csl.p1                  = 100.;
       opt.csl.p2                  = 300.;
-      opt.steps = {{{"G0", "M", "lambda_c", "e0_c"}},
-                   {{"h0", "c_h", "n_b", "A0", "n_d"}},
+      opt.steps = {{{"M", "lambda_c", "e0_c"}},
+                   {{"G0", "h0", "c_h", "n_b", "A0", "n_d"}},
                    {{"G0", "nu", "M", "c", "lambda_c", "e0_c", "xi", "h0", "c_h", "n_b", "A0", "n_d"}}};
       opt.function_tolerance  = ftol_rel;
       opt.parameter_tolerance = ptol_rel;

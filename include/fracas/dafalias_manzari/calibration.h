@@ -38,6 +38,8 @@ namespace fracas
      * Target quantities of one test (eq. 3.20): y = {q/p0, e} for drained tests; in undrained tests
      * e is constant and carries no information, so y = {q/p0, p/p0} there. The abscissa is ε_a for
      * triaxial tests and γ for simple shear; model curves are interpolated onto the data points.
+     * Load-controlled cyclic simple shear: y = {γ, p/p0} at the stress reversals, matched by their
+     * half-cycle count (the data hold one record per reversal).
      * Each quantity of each test is one data set of eq. 3.19 with weight w / (y^T y).
      */
     /** Residual vector sqrt(W) (ŷ(θ) - y) over entries of `set` ("training", "verification", or ""
