@@ -22,7 +22,13 @@ START_B="--start G0=150 --start M=0.8 --start e0_c=0.60 --start lambda_c=0.005 -
 STEPS="--step G0,M,e0_c,lambda_c --step h0,n_b,A0,n_d --step G0,M,e0_c,lambda_c,h0,n_b,A0,n_d"
 $CAL results/dafalias_manzari_edd $O/all_a $COMMON $START_A $STEPS
 $CAL results/dafalias_manzari_edd $O/all_b $COMMON $START_B $STEPS
+# csl_b: start b with the CSL as e_c(100 kPa) and the drop to 400 kPa (calibration.h
+# CriticalStateLineMap), steps {M, CSL} -> {G0, h0, n_b, A0, n_d} -> all eight, ending on Ceres's
+# relative tolerances 1e-6.
+$CAL results/dafalias_manzari_edd $O/csl_b $COMMON --tolerance 1e-6 --csl 100,400 $START_B \
+  --step M,e0_c,lambda_c --step G0,h0,n_b,A0,n_d --step G0,M,e0_c,lambda_c,h0,n_b,A0,n_d
 /usr/bin/python3 scripts/dm_edd_mixed.py
 $CAL results/dafalias_manzari_edd_mixed $O/mixed_case12b --stol 1e-6 --step z_max --max-iterations 1
 /usr/bin/python3 scripts/dm_plots.py fits $O/all_b results/dafalias_manzari_dem_fits.png "DEM, 1000 grains"
+/usr/bin/python3 scripts/dm_plots.py fits $O/csl_b results/dafalias_manzari_dem_fits_csl.png "DEM, 1000 grains"
 /usr/bin/python3 scripts/dm_plots.py edd results/dafalias_manzari_edd
