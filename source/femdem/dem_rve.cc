@@ -1,5 +1,6 @@
 // The `DEM` and `dem elastic` RVEs (see include/fracas/femdem/dem_rve.h).
 #include <fracas/core/input_error.h>
+#include <fracas/dem/hdf5_io.h>
 #include <fracas/femdem/dem_rve.h>
 
 #include <cmath>
@@ -66,7 +67,10 @@ namespace fracas::femdem
     if (file.empty())
       throw std::logic_error("DEM RVE: a point state without a cell");
     auto c = std::make_shared<dem::UnitCell>();
-    c->load(file);
+    if (storage == StateStorage::hdf5)
+      dem::load_hdf5(*c, file);
+    else
+      c->load(file);
     return c;
   }
 
@@ -83,6 +87,11 @@ namespace fracas::femdem
     v.push_back(double(steps));
     v.push_back(double(unconverged));
     v.push_back(unbalanced_force_index);
+    if (storage == StateStorage::hdf5 && !cell)
+      {
+        v.push_back(-1.); // the cell is in its HDF5 restart file, named by uid and parity
+        return v;
+      }
     std::ostringstream o(std::ios::binary);
     get_cell()->save(o);
     const std::string bytes = o.str();
@@ -110,6 +119,21 @@ namespace fracas::femdem
     steps                  = static_cast<unsigned long>(v[p++]);
     unconverged            = static_cast<unsigned long>(v[p++]);
     unbalanced_force_index = v[p++];
+    if (owner)
+      owner->reserve_uid(uid);
+    if (v[p] == -1.)
+      {
+        // the cell stays in its HDF5 restart file
+        if (v.size() != head)
+          throw std::invalid_argument("DEM RVE state: a reference to an HDF5 file must not carry cell bytes");
+        if (storage != StateStorage::hdf5 || directory.empty())
+          throw std::invalid_argument("DEM RVE state: names an HDF5 restart file, but this RVE's State storage is not hdf5");
+        file = directory + "/point_" + std::to_string(uid) + "_" + std::to_string(parity) + ".h5";
+        if (!std::filesystem::exists(file))
+          throw std::invalid_argument("DEM RVE state: the restart file " + file + " is missing");
+        cell.reset();
+        return;
+      }
     const std::size_t nb   = static_cast<std::size_t>(v[p++]);
     if (v.size() != head + (nb + sizeof(double) - 1) / sizeof(double))
       throw std::invalid_argument("DEM RVE state: cell bytes do not match the vector length");
@@ -127,11 +151,13 @@ namespace fracas::femdem
   void DemRVE<dim>::declare_parameters(dealii::ParameterHandler &prm)
   {
     DemCellSettings::declare_parameters(prm);
-    prm.declare_entry("State storage", "memory", dealii::Patterns::Selection("memory|file"),
-                      "memory: each point's cell in memory; file: each point's cell in its own binary restart "
-                      "file (two alternating files, committed and trial) under State directory.");
+    prm.declare_entry("State storage", "memory", dealii::Patterns::Selection("memory|hdf5|binary"),
+                      "memory: each point's cell in memory; hdf5: each point's cell in its own HDF5 restart file "
+                      "point_<id>_<0|1>.h5 (two alternating files, committed and trial) under State directory, "
+                      "and checkpoints name these files instead of copying the cells; binary: the same with the "
+                      "binary UnitCell format (.state), checkpoints copy the cells.");
     prm.declare_entry("State directory", "dem_point_states", dealii::Patterns::Anything(),
-                      "Directory of the per-point files (State storage = file); created if missing.");
+                      "Directory of the per-point files (State storage = hdf5 or binary); created if missing.");
   }
 
   template <int dim>
@@ -139,18 +165,37 @@ namespace fracas::femdem
   {
     DemCellSettings st;
     st.parse_parameters(prm, this->get_parameter_path());
-    const bool file = prm.get("State storage") == "file";
+    const std::string  kind = prm.get("State storage");
+    const StateStorage storage_kind =
+      kind == "hdf5" ? StateStorage::hdf5 : (kind == "binary" ? StateStorage::binary : StateStorage::memory);
     const std::string dir = prm.get("State directory");
-    require(!file || !dir.empty(), this->get_parameter_path() + "/State directory", "must not be empty");
-    set_settings(st, file, dir);
+    require(storage_kind == StateStorage::memory || !dir.empty(), this->get_parameter_path() + "/State directory",
+            "must not be empty");
+    set_settings(st, storage_kind, dir);
   }
 
   template <int dim>
-  void DemRVE<dim>::set_settings(const DemCellSettings &st, const bool ooc, const std::string &dir)
+  void DemRVE<dim>::set_settings(const DemCellSettings &st, const StateStorage kind, const std::string &dir)
   {
-    s           = st;
-    out_of_core = ooc;
-    directory   = dir;
+    s         = st;
+    storage   = kind;
+    directory = dir;
+  }
+
+  template <int dim>
+  std::string DemRVE<dim>::state_file(const unsigned long uid, const int parity) const
+  {
+    return directory + "/point_" + std::to_string(uid) + "_" + std::to_string(parity) +
+           (storage == StateStorage::hdf5 ? ".h5" : ".state");
+  }
+
+  template <int dim>
+  void DemRVE<dim>::reserve_uid(const unsigned long uid) const
+  {
+    unsigned long cur = next_uid.load();
+    while (cur <= uid && !next_uid.compare_exchange_weak(cur, uid + 1))
+      {
+      }
   }
 
   template <int dim>
@@ -158,7 +203,7 @@ namespace fracas::femdem
   {
     this->context = ctx;
     cell          = dem_cell(s);
-    if (out_of_core)
+    if (storage != StateStorage::memory)
       {
         std::error_code ec;
         std::filesystem::create_directories(directory, ec);
@@ -170,15 +215,19 @@ namespace fracas::femdem
   template <int dim>
   void DemRVE<dim>::store(DemPointState<dim> &st, dem::UnitCell &&c) const
   {
-    if (!out_of_core)
+    if (storage == StateStorage::memory)
       {
         st.cell = std::make_shared<const dem::UnitCell>(std::move(c));
         st.file.clear();
         return;
       }
+    // the trial goes to the file the committed state does not use
     st.parity = 1 - st.parity;
-    st.file   = directory + "/point_" + std::to_string(st.uid) + "_" + std::to_string(st.parity) + ".state";
-    c.save(st.file);
+    st.file   = state_file(st.uid, st.parity);
+    if (storage == StateStorage::hdf5)
+      dem::save_hdf5(c, st.file);
+    else
+      c.save(st.file);
     st.cell.reset();
   }
 
@@ -189,11 +238,10 @@ namespace fracas::femdem
     st->uid    = next_uid++;
     st->stress = block<dim>(cell->stress0);
     st->cell   = std::shared_ptr<const dem::UnitCell>(cell, &cell->cell); // the shared starting cell
-    if (out_of_core)
-      {
-        dem::UnitCell c = cell->cell;
-        store(*st, std::move(c));
-      }
+    st->storage   = storage;
+    st->directory = directory;
+    st->owner     = this;
+    // (a file is first written by the first update: until then the point is the shared cell)
     return st;
   }
 
@@ -235,6 +283,9 @@ namespace fracas::femdem
       throw NumericalFailure("DEM RVE: non-finite stress in the cell of point " + std::to_string(committed.uid), 0, 0.);
     updated.uid                    = committed.uid;
     updated.parity                 = committed.parity;
+    updated.storage                = storage;
+    updated.directory              = directory;
+    updated.owner                  = this;
     updated.steps                  = committed.steps + n;
     updated.unconverged            = committed.unconverged + (ok ? 0 : 1);
     updated.unbalanced_force_index = iuf;

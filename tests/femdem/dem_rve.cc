@@ -11,16 +11,18 @@
 
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 
 using namespace fracas;
 using namespace fracas::femdem;
 
 namespace
 {
-  std::unique_ptr<DemRVE<3>> make_dem(const DemCellSettings &s, bool file = false, const std::string &dir = "")
+  std::unique_ptr<DemRVE<3>> make_dem(const DemCellSettings &s, StateStorage storage = StateStorage::memory,
+                                      const std::string &dir = "")
   {
     auto r = std::make_unique<DemRVE<3>>();
-    r->set_settings(s, file, dir);
+    r->set_settings(s, storage, dir);
     r->initialize(MaterialContext());
     return r;
   }
@@ -76,23 +78,58 @@ BOOST_AUTO_TEST_CASE(update_is_const_reevaluation_is_identical)
 
 BOOST_AUTO_TEST_CASE(save_restore_continues_bit_identically_in_memory_and_in_files)
 {
-  const std::string dir = "femdem_test_states";
+  const std::string dir = "femdem_test_states", hdir = "femdem_test_states_h5";
   std::filesystem::remove_all(dir);
+  std::filesystem::remove_all(hdir);
   auto mem  = make_dem(small_cell());
-  auto file = make_dem(small_cell(), true, dir);
-  std::unique_ptr<rve::RVEPointState<3>> sm = mem->create_state({}), sf = file->create_state({});
-  rve::RVEOutput<3>                      om, of;
+  auto file = make_dem(small_cell(), StateStorage::binary, dir);
+  auto h5   = make_dem(small_cell(), StateStorage::hdf5, hdir);
+  std::unique_ptr<rve::RVEPointState<3>> sm = mem->create_state({}), sf = file->create_state({}),
+                                         sh = h5->create_state({});
+  rve::RVEOutput<3>                      om, of, oh;
   for (int k = 0; k < 3; ++k)
     {
-      auto tm = sm->clone(), tf = sf->clone();
+      auto tm = sm->clone(), tf = sf->clone(), th = sh->clone();
       mem->update(increment(-3e-4, 2e-4), *sm, *tm, om);
       file->update(increment(-3e-4, 2e-4), *sf, *tf, of);
+      h5->update(increment(-3e-4, 2e-4), *sh, *th, oh);
       BOOST_TEST(same(om.stress, of.stress)); // out-of-core = in memory
+      BOOST_TEST(same(om.stress, oh.stress)); // through HDF5 as well
       sm = std::move(tm);
       sf = std::move(tf);
+      sh = std::move(th);
     }
   BOOST_TEST(std::filesystem::exists(dir + "/point_0_1.state"));
   BOOST_TEST(static_cast<DemPointState<3> &>(*sf).cell == nullptr); // lives in its file
+  // the HDF5 point: committed after 3 updates at parity 1; the file is HDF5 (signature) and a
+  // checkpoint of the point names it instead of copying the cell
+  const auto &dh = static_cast<DemPointState<3> &>(*sh);
+  BOOST_TEST(dh.cell == nullptr);
+  BOOST_TEST(dh.file == hdir + "/point_0_1.h5");
+  {
+    std::ifstream in(dh.file, std::ios::binary);
+    char          sig[8] = {};
+    in.read(sig, 8);
+    BOOST_TEST((std::string(sig, 8) == std::string("\x89HDF\r\n\x1a\n", 8)));
+  }
+  const std::vector<double> href = sh->save();
+  BOOST_TEST(href.size() == 6u + 6u + 6u); // strain, stress, header: no cell bytes
+  BOOST_TEST(href.back() == -1.);
+  auto hre = h5->create_state({});
+  hre->restore(href);
+  BOOST_TEST((*static_cast<DemPointState<3> &>(*hre).get_cell() == *static_cast<DemPointState<3> &>(*sm).get_cell()));
+  {
+    auto a = sm->clone(), b = hre->clone();
+    mem->update(increment(-3e-4), *sm, *a, om);
+    h5->update(increment(-3e-4), *hre, *b, oh);
+    BOOST_TEST(same(om.stress, oh.stress));
+  }
+  BOOST_TEST(h5->create_state({})->save().at(12) >= 1.); // the restored uid 0 is not handed out again
+  auto mre = mem->create_state({});
+  BOOST_CHECK_THROW(mre->restore(href), std::invalid_argument); // a memory RVE cannot take a file reference
+  std::filesystem::remove(hdir + "/point_0_1.h5");
+  BOOST_CHECK_THROW(h5->create_state({})->restore(href), std::invalid_argument); // missing restart file
+  std::filesystem::remove_all(hdir);
   // flat save -> restore into a fresh state; the next update is bit-identical
   const std::vector<double> flat = sf->save();
   auto                      re   = mem->create_state({});

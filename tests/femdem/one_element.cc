@@ -1,6 +1,7 @@
 // One hex element with one-point quadrature and a DEM cell at its point (seed §2.3.1 example a):
 // biaxial compression: equilibrium, and the point stress equals the same cell driven by the same
-// increments; a run stopped halfway and restarted from its checkpoint continues bit-identically.
+// increments; a run stopped halfway and restarted from its per-point HDF5 restart files (plus the
+// FE checkpoint, which names them) continues bit-identically.
 #define BOOST_TEST_MODULE femdem_one_element
 #include <boost/test/unit_test.hpp>
 
@@ -9,6 +10,7 @@
 
 #include "femdem_test_util.h"
 
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -18,10 +20,11 @@ using QB = QuasiStaticBox;
 
 namespace
 {
-  std::unique_ptr<rve::RveDriven<3>> dem_material()
+  std::unique_ptr<rve::RveDriven<3>> dem_material(const StateStorage storage = StateStorage::memory,
+                                                  const std::string &dir = "")
   {
     auto dm = std::make_unique<DemRVE<3>>();
-    dm->set_settings(small_cell());
+    dm->set_settings(small_cell(), storage, dir);
     std::vector<std::unique_ptr<rve::RVE<3>>> rves;
     rves.push_back(std::move(dm));
     auto mat = std::make_unique<rve::RveDriven<3>>();
@@ -86,19 +89,38 @@ BOOST_AUTO_TEST_CASE(one_element_biaxial_equilibrium_and_coupling)
   BOOST_TEST(box.stress(0)[1][1] < -1.2 * 416e3); // it was really loaded
 }
 
-BOOST_AUTO_TEST_CASE(restart_from_checkpoint_is_bit_identical)
+BOOST_AUTO_TEST_CASE(restart_from_hdf5_point_states_is_bit_identical)
 {
-  const int n = 6;
+  // Every point's DEM cell lives in its own HDF5 file (State storage = hdf5); the FE checkpoint
+  // holds u, the quasi-Newton matrix and each point's header and names its committed file. The
+  // half run is thrown away (a new material, new RVE, new box: a new process) and restarted from
+  // its directory of HDF5 states; it must end bit-identical to the uninterrupted run.
+  const int         n = 6;
+  const std::string full_dir = "femdem_full_h5", half_dir = "femdem_half_h5";
+  std::filesystem::remove_all(full_dir);
+  std::filesystem::remove_all(half_dir);
+  auto cell_of = [](const rve::RveDriven<3> &m, const QB &b, const std::string &dir) {
+    const auto &q    = b.committed_state(0);
+    const auto  flat = m.save_point(dealii::ArrayView<const double>(q.data(), q.size()));
+    DemPointState<3> st;
+    st.storage   = StateStorage::hdf5;
+    st.directory = dir;
+    st.restore(std::vector<double>(flat.begin() + 2, flat.end()));
+    BOOST_TEST(st.cell == nullptr); // it was a reference to a file
+    return *st.get_cell();
+  };
+  dem::UnitCell full_cell;
   {
-    auto mat = dem_material();
+    auto mat = dem_material(StateStorage::hdf5, full_dir);
     QB   full(*mat, {0.01, 0.01, 0.01}, {1, 1, 1});
     biaxial(full);
     for (int k = 1; k <= n; ++k)
       full.increment(k * de);
     full.save("femdem_full.ckpt");
+    full_cell = cell_of(*mat, full, full_dir);
   }
   {
-    auto mat = dem_material();
+    auto mat = dem_material(StateStorage::hdf5, half_dir);
     QB   half(*mat, {0.01, 0.01, 0.01}, {1, 1, 1});
     biaxial(half);
     for (int k = 1; k <= n / 2; ++k)
@@ -106,7 +128,7 @@ BOOST_AUTO_TEST_CASE(restart_from_checkpoint_is_bit_identical)
     half.save("femdem_half.ckpt");
   }
   {
-    auto mat = dem_material(); // a fresh process-like start: new material, new states
+    auto mat = dem_material(StateStorage::hdf5, half_dir); // a fresh process-like start
     QB   rest(*mat, {0.01, 0.01, 0.01}, {1, 1, 1});
     biaxial(rest);
     rest.restore("femdem_half.ckpt");
@@ -114,9 +136,32 @@ BOOST_AUTO_TEST_CASE(restart_from_checkpoint_is_bit_identical)
     for (int k = n / 2 + 1; k <= n; ++k)
       rest.increment(k * de);
     rest.save("femdem_restarted.ckpt");
+    BOOST_TEST((cell_of(*mat, rest, half_dir) == full_cell)); // the whole DEM cell, bit for bit
   }
   const std::string a = read("femdem_full.ckpt"), b = read("femdem_restarted.ckpt");
-  BOOST_TEST(a.size() > 10000u); // holds the DEM cell
-  BOOST_TEST((a == b));
+  BOOST_TEST(a.size() < 4000u); // the cells are not in the checkpoint: it names their HDF5 files
+  BOOST_TEST((a == b));         // u, quasi-Newton matrix, point stresses, strains, headers
   BOOST_TEST((read("femdem_half.ckpt") != a));
+  BOOST_TEST(full_cell.n_grains() == 100u);
+
+  // a restart whose HDF5 state is gone fails with a message naming the file
+  for (const auto &f : std::filesystem::directory_iterator(half_dir))
+    std::filesystem::remove(f.path());
+  {
+    auto mat = dem_material(StateStorage::hdf5, half_dir);
+    QB   rest(*mat, {0.01, 0.01, 0.01}, {1, 1, 1});
+    biaxial(rest);
+    try
+      {
+        rest.restore("femdem_half.ckpt");
+        BOOST_FAIL("restored without its HDF5 states");
+      }
+    catch (const std::exception &e)
+      {
+        BOOST_TEST_MESSAGE(e.what());
+        BOOST_TEST(std::string(e.what()).find(".h5") != std::string::npos);
+      }
+  }
+  std::filesystem::remove_all(full_dir);
+  std::filesystem::remove_all(half_dir);
 }

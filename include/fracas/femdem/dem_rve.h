@@ -9,8 +9,12 @@
 // stress of eq. 2.44b. It does no rotation: it is driven by whatever increment it is given (the
 // corotational decorator rotates the increment in and the stress out, eqs. 2.60, 2.62). Tangent:
 // the small-strain stiffness probed on the starting cell (a secant-like constant, not consistent).
-// The point's cell lives in memory, or — `State storage = file` — in its own binary restart file
-// per integration point (two alternating files per point: committed and trial).
+// The point's cell lives in memory, or in its own restart file per integration point (the seed's
+// "restart file per integration point"): `State storage = hdf5` writes it with the DEM cell's HDF5
+// I/O (include/fracas/dem/hdf5_io.h), `binary` with UnitCell::save(); two alternating files per
+// point (committed and trial). With hdf5 the point's flat save() does not copy the cell: it names
+// its committed file, so a checkpoint of the FE problem plus the per-point HDF5 files is the
+// restart (tests/femdem/one_element.cc restarts from them bit-identically).
 //
 // `dem elastic`: the cheap fidelity of adaptive runs: stress = sigma_0 + C : strain, with sigma_0
 // the initial stress of the same packing and C its stiffness measured by six small-strain probes.
@@ -27,6 +31,17 @@
 
 namespace fracas::femdem
 {
+  /** Where a DEM point keeps its cell. */
+  enum class StateStorage
+  {
+    memory,
+    binary,
+    hdf5
+  };
+
+  template <int dim>
+  class DemRVE;
+
   template <int dim>
   class DemPointState : public rve::RVEPointState<dim>
   {
@@ -36,7 +51,9 @@ namespace fracas::femdem
       return std::make_unique<DemPointState<dim>>(*this);
     }
     /** [strain, stress, uid, parity, steps, unconverged, I_uf, n_bytes, cell bytes packed in doubles]:
-        the cell is always included (read from its file when it lives out of core). */
+        the cell is included (read from its file when it lives in a binary file), except for a
+        cell in its HDF5 file: then n_bytes = -1 and no bytes follow; restore() then takes the
+        cell from <State directory>/point_<uid>_<parity>.h5 (which must exist). */
     std::vector<double> save() const override;
     void                restore(const std::vector<double> &data) override;
 
@@ -44,6 +61,9 @@ namespace fracas::femdem
         Null when the cell lives in `file`. */
     std::shared_ptr<const dem::UnitCell> cell;
     std::string                          file;
+    StateStorage                         storage = StateStorage::memory; // of the RVE that made it
+    std::string                          directory;                      // its State directory
+    const DemRVE<dim>                   *owner = nullptr;                // to reserve restored uids
     unsigned long                        uid = 0, steps = 0, unconverged = 0;
     int                                  parity = 0;
     double                               unbalanced_force_index = 0.;
@@ -76,14 +96,21 @@ namespace fracas::femdem
     double                          relative_cost() const override;
 
     /** Build in code. */
-    void set_settings(const DemCellSettings &s, bool out_of_core = false, const std::string &directory = "");
+    void set_settings(const DemCellSettings &s, StateStorage storage = StateStorage::memory,
+                      const std::string &directory = "");
+    StateStorage state_storage() const { return storage; }
+    const std::string &state_directory() const { return directory; }
+    /** The file of point uid's cell at parity p (binary: .state, hdf5: .h5). */
+    std::string state_file(unsigned long uid, int parity) const;
+    /** A restored state carries uid: later points must not reuse it (their files would clash). */
+    void reserve_uid(unsigned long uid) const;
     const DemCellSettings &settings() const { return s; }
     const DemCellData     &data() const { return *cell; }
     DemCounters           &counters() const { return count; }
 
   private:
     DemCellSettings                    s;
-    bool                               out_of_core = false;
+    StateStorage                       storage = StateStorage::memory;
     std::string                        directory;
     std::shared_ptr<const DemCellData> cell;
     mutable std::atomic<unsigned long> next_uid{0};
