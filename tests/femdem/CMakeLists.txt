@@ -4,3 +4,10 @@ fracas_add_unit_test(femdem_one_element one_element.cc LIBS fracas_femdem)
 add_test(NAME femdem_bad_packing_exit_2
   COMMAND sh -c "mkdir -p ${CMAKE_CURRENT_BINARY_DIR}/bad_out; out=$($<TARGET_FILE:fracas-fem-dem> ${CMAKE_SOURCE_DIR}/prm/fem_dem_bad_packing.prm ${CMAKE_CURRENT_BINARY_DIR}/bad_out 2>&1); rc=$?; echo \"$out\"; echo rc=$rc; test $rc -eq 2 && echo \"$out\" | grep -q 'Material model/Rve-driven/RVE 1/DEM/Packing file'")
 set_tests_properties(femdem_bad_packing_exit_2 PROPERTIES LABELS "input;fast")
+# The granular rod (seed §2.3.3) on short rods: elastic wave front, and DEM cells at the points.
+fracas_add_unit_test(femdem_rod rod.cc LIBS fracas_femdem)
+# Issue #11 item 3: the DEM rod on 1 and 2 ranks, bit-identical, with the DEM steps per rank.
+add_test(NAME femdem_rod_ranks
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/rod_ranks.sh $<TARGET_FILE:fracas-femdem>
+          ${CMAKE_SOURCE_DIR}/prm/fem_dem_rod.prm ${CMAKE_CURRENT_BINARY_DIR}/rod_ranks ${FRACAS_MPIEXEC})
+set_tests_properties(femdem_rod_ranks PROPERTIES LABELS "mpi;fast")

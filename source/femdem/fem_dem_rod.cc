@@ -1,0 +1,349 @@
+// Scene "fem dem rod": the granular rod of seed §2.3.3 (see include/fracas/femdem/fem_dem_rod.h).
+#include <deal.II/base/mpi.h>
+#include <deal.II/grid/grid_generator.h>
+
+#include <fracas/core/input_error.h>
+#include <fracas/fe/solid_problem.h>
+#include <fracas/femdem/dem_rve.h>
+#include <fracas/femdem/fem_dem_rod.h>
+#include <fracas/rve/rve_driven.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <numeric>
+
+namespace fracas::femdem
+{
+  namespace
+  {
+    const std::string where = "Scene/Fem dem rod/";
+
+    /** The rod's mesh: 1 x 1 x N hexes along z, faces named x_min ... z_max (colorized). */
+    class RodMesh : public MeshScene<3>
+    {
+    public:
+      RodMesh(const double L, const double W, const unsigned n) : L(L), W(W), n(n) {}
+      void parse_parameters(dealii::ParameterHandler &) override {}
+      void create_mesh(dealii::parallel::distributed::Triangulation<3> &tria) const override
+      {
+        dealii::GridGenerator::subdivided_hyper_rectangle(tria, {1u, 1u, n}, dealii::Point<3>(0, 0, 0),
+                                                          dealii::Point<3>(W, W, L), true);
+      }
+      std::map<std::string, dealii::types::boundary_id> boundary_names() const override
+      {
+        return {{"x_min", 0}, {"x_max", 1}, {"y_min", 2}, {"y_max", 3}, {"z_min", 4}, {"z_max", 5}};
+      }
+
+    private:
+      double   L, W;
+      unsigned n;
+    };
+  } // namespace
+
+  FemDemRodScene::FemDemRodScene()  = default;
+  FemDemRodScene::~FemDemRodScene() = default;
+
+  void FemDemRodScene::declare_parameters(dealii::ParameterHandler &prm)
+  {
+    using dealii::Patterns::Double;
+    using dealii::Patterns::Integer;
+    prm.declare_entry("Length", "0.1", Double(0), "Rod length along z (m); seed: 100 mm.");
+    prm.declare_entry("Width", "0.01", Double(0), "Square cross-section side (m); seed: 10 mm.");
+    prm.declare_entry("Elements", "10", Integer(1), "One-point hexes in a row; seed: 10.");
+    prm.declare_entry("Amplitude", "1e-4", Double(0), "Transverse end displacement amplitude a (m); seed: 0.1 mm.");
+    prm.declare_entry("Frequency", "1e4", Double(0), "f of u_y = a sin(2 pi f t) at z = L (Hz); seed: 10 kHz.");
+    prm.declare_entry("End time", "1e-3", Double(0), "s; seed: 1 ms.");
+    prm.declare_entry("Time step", "1e-6", Double(0), "Coarse time step (s); seed: 1 us. Must not exceed the "
+                      "critical step of eq. 2.65.");
+    prm.declare_entry("Probe element", "9", Integer(1), "Element (1 = at the fixed end) whose point is recorded.");
+    prm.declare_entry("Cell statistics interval", "10", Integer(1),
+                      "Steps between the porosity / coordination-number samples of the probe's DEM cell.");
+    prm.declare_entry("Coarse damping ratio", "0", Double(0, 1), "xi^c of eqs. 2.65-2.66 (no damping is applied).");
+  }
+
+  void FemDemRodScene::parse_parameters(dealii::ParameterHandler &prm)
+  {
+    length         = prm.get_double("Length");
+    width          = prm.get_double("Width");
+    n_elements     = prm.get_integer("Elements");
+    amplitude      = prm.get_double("Amplitude");
+    frequency      = prm.get_double("Frequency");
+    end_time       = prm.get_double("End time");
+    time_step      = prm.get_double("Time step");
+    probe_element  = prm.get_integer("Probe element");
+    stats_interval = prm.get_integer("Cell statistics interval");
+    coarse_damping = prm.get_double("Coarse damping ratio");
+    require(length > 0 && width > 0, where + "Length", "the rod needs a positive length and width");
+    require(end_time > 0, where + "End time", "must be positive");
+    require(time_step > 0 && time_step <= end_time, where + "Time step", "must be in (0, End time]");
+    require(probe_element <= n_elements, where + "Probe element",
+            "element " + std::to_string(probe_element) + " does not exist (Elements = " + std::to_string(n_elements) + ")");
+  }
+
+  void FemDemRodScene::check_consistency(const fracas::RunContext &ctx) const
+  {
+    const auto t0  = std::chrono::steady_clock::now();
+    auto      &prm = *ctx.prm;
+    require(prm.get_integer("Dimension") == 3, "Dimension", "the fem dem rod is three-dimensional (set Dimension = 3)");
+    mesh    = std::make_unique<RodMesh>(length, width, n_elements);
+    problem = std::make_unique<SolidProblem<3>>(ctx.comm);
+    problem->output_directory = ctx.output_directory;
+    problem->setup(prm, *mesh, PlaneCondition::three_d); // material initialize: packing, probes
+    require(problem->constraints().empty(), "Boundary conditions",
+            "the fem dem rod imposes its own (fixed end, driven end, periodic sides): leave the section empty");
+    require(time_step <= problem->critical_time_step() * (1. + 1e-12), where + "Time step",
+            "above the critical coarse step " + std::to_string(problem->critical_time_step()) + " s (eq. 2.65)");
+    prep_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+  void FemDemRodScene::run(fracas::RunContext &ctx)
+  {
+    using clock          = std::chrono::steady_clock;
+    if (!problem)
+      check_consistency(ctx);
+    const auto        t0      = clock::now();
+    const MPI_Comm    comm    = ctx.comm;
+    const unsigned    rank    = dealii::Utilities::MPI::this_mpi_process(comm);
+    const unsigned    n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
+    const std::string dir     = ctx.output_directory.empty() ? "." : ctx.output_directory;
+    SolidProblem<3>  &P       = *problem;
+
+    // The DEM RVEs of the material: counters, time steps, the probe's cell.
+    const auto                    *rd = dynamic_cast<const rve::RveDriven<3> *>(P.material.get());
+    std::vector<const DemRVE<3> *> dems;
+    if (rd)
+      for (unsigned s = 0; s < rd->max_slots; ++s)
+        {
+          try
+            {
+              if (auto *x = dynamic_cast<const DemRVE<3> *>(&rd->rve(s)))
+                dems.push_back(x);
+            }
+          catch (const std::out_of_range &)
+            {
+              break;
+            }
+        }
+    auto dem_steps = [&]() {
+      unsigned long n = 0;
+      for (auto *x : dems)
+        n += x->counters().steps + x->counters().adoption_steps;
+      return n;
+    };
+
+    // Owned dofs -> (layer of nodes, component); every layer moves as one slice (periodic sides).
+    const unsigned  n_layers = n_elements + 1;
+    const double    h        = length / n_elements;
+    VectorType      zpos(P.owned_dofs, comm), comp(P.owned_dofs, comm);
+    P.interpolate_nodal([](const dealii::Point<3> &x) { return dealii::Tensor<1, 3>({x[2], x[2], x[2]}); }, zpos);
+    P.interpolate_nodal([](const dealii::Point<3> &) { return dealii::Tensor<1, 3>({0., 1., 2.}); }, comp);
+    // Slice sums are taken in global dof order over all dofs (replicated: the rod is small), so
+    // that they do not depend on the partition: 1 and N ranks then run the same arithmetic.
+    const unsigned        n_local = zpos.locally_owned_size();
+    const unsigned        n_dofs  = P.dof_handler.n_dofs();
+    std::vector<unsigned> group(n_local), global(n_local);
+    std::vector<int>      group_of(n_dofs, -1);
+    for (unsigned i = 0; i < n_local; ++i)
+      {
+        group[i]            = 3 * static_cast<unsigned>(std::lround(zpos.begin()[i] / h)) + static_cast<unsigned>(comp.begin()[i]);
+        global[i]           = P.owned_dofs.nth_index_in_set(i);
+        group_of[global[i]] = static_cast<int>(group[i]);
+      }
+    MPI_Allreduce(MPI_IN_PLACE, group_of.data(), n_dofs, MPI_INT, MPI_MAX, comm);
+    const unsigned      ng = 3 * n_layers;
+    std::vector<double> M(ng, 0.), U(ng, 0.), V(ng, 0.), F(ng, 0.), all(n_dofs, 0.);
+    auto                slice_sums = [&](const double *owned, std::vector<double> &out) {
+      std::fill(all.begin(), all.end(), 0.);
+      for (unsigned i = 0; i < n_local; ++i)
+        all[global[i]] = owned[i];
+      MPI_Allreduce(MPI_IN_PLACE, all.data(), n_dofs, MPI_DOUBLE, MPI_SUM, comm); // one owner per dof: exact
+      std::fill(out.begin(), out.end(), 0.);
+      for (unsigned d = 0; d < n_dofs; ++d)
+        out[group_of[d]] += all[d];
+    };
+    slice_sums(P.lumped_mass.begin(), M);
+
+    VectorType u(P.owned_dofs, comm), f_int(P.owned_dofs, comm);
+    VectorType u_g(P.owned_dofs, P.relevant_dofs, comm), u_old_g(P.owned_dofs, P.relevant_dofs, comm);
+    const double dt      = time_step;
+    const auto   n_steps = static_cast<unsigned long>(std::llround(end_time / dt));
+    const double omega   = 2. * M_PI * frequency;
+
+    // The probe point: stress, strain, and (every stats_interval steps) its cell's statistics.
+    const double z_probe = (probe_element - 0.5) * h;
+    auto         probe   = [&](const bool with_cell, std::vector<double> &out) {
+      out.assign(16, 0.); // found, sigma (6), eps (6), porosity, coordination, mechanical coordination
+      P.for_each_point([&](const dealii::Point<3> &c, double, const QuadraturePointState<3> &q) {
+        if (std::abs(c[2] - z_probe) > 0.25 * h)
+          return;
+        out[0] = 1.;
+        for (unsigned k = 0; k < 6; ++k)
+          {
+            out[1 + k] = q.stress.access_raw_entry(k);
+            out[7 + k] = q.strain.access_raw_entry(k);
+          }
+        if (with_cell && rd && !dems.empty())
+          {
+            const auto flat = rd->save_point(dealii::ArrayView<const double>(q.committed.data(), q.committed.size()));
+            if (flat.size() > 2 && dynamic_cast<const DemRVE<3> *>(&rd->rve(static_cast<unsigned>(flat[0]))))
+              {
+                const auto      &r = static_cast<const DemRVE<3> &>(rd->rve(static_cast<unsigned>(flat[0])));
+                DemPointState<3> st;
+                st.storage   = r.state_storage();
+                st.directory = r.state_directory();
+                st.restore(std::vector<double>(flat.begin() + 2, flat.end()));
+                const auto s = st.get_cell()->statistics();
+                out[13]      = s.porosity;
+                out[14]      = s.coordination;
+                out[15]      = s.mechanical_coordination;
+              }
+          }
+      });
+      MPI_Allreduce(MPI_IN_PLACE, out.data(), out.size(), MPI_DOUBLE, MPI_SUM, comm);
+    };
+
+    // Start: u = 0, the points at the packing's stress; the end traction holds the axial stress.
+    u_g     = u;
+    u_old_g = u;
+    P.internal_force(u_g, u_old_g, f_int, 0., dt);
+    P.commit_state();
+    std::vector<double> pr;
+    probe(true, pr);
+    // raw entries: xx yy zz xy xz yz (tension positive); the end traction sigma_0 . e_z balances
+    // f_int of the end slice at u = 0 (its y component is taken by the prescribed motion)
+    const double sigma_zz0 = pr[1 + 2];
+    const double area      = width * width;
+    const double F_end[3]  = {pr[1 + 4] * area, pr[1 + 5] * area, sigma_zz0 * area};
+
+    std::ofstream csv;
+    if (rank == 0)
+      {
+        csv.open(dir + "/rod.csv");
+        if (!csv)
+          throw InputError("Output/Directory", "cannot write " + dir + "/rod.csv");
+        csv << std::setprecision(12)
+            << "time,step,u_end_y,reaction_end_y,u_probe_y,eps_zz,gamma_yz,sigma_zz,sigma_yz,sigma_xx,sigma_yy,"
+               "porosity,coordination,mechanical_coordination,dem_steps,wall_s\n";
+      }
+    auto write_row = [&](const double t, const unsigned long n, const double R, const std::vector<double> &p,
+                         const bool cell) {
+      const unsigned long ds = dealii::Utilities::MPI::sum(dem_steps(), comm);
+      if (rank != 0)
+        return;
+      // raw entries of a SymmetricTensor<2,3>: xx yy zz xy xz yz
+      csv << t << ',' << n << ',' << U[3 * n_elements + 1] << ',' << R << ',' << U[3 * (probe_element) + 1] << ','
+          << p[7 + 2] << ',' << 2. * p[7 + 5] << ',' << p[1 + 2] << ',' << p[1 + 5] << ',' << p[1 + 0] << ','
+          << p[1 + 1] << ',';
+      if (cell)
+        csv << p[13] << ',' << p[14] << ',' << p[15];
+      else
+        csv << ",,";
+      csv << ',' << ds << ',' << std::chrono::duration<double>(clock::now() - t0).count() << '\n';
+    };
+    write_row(0., 0, 0., pr, true);
+
+    auto       last_progress = clock::now();
+    double     R             = 0.;
+    const auto run_start     = clock::now();
+    for (unsigned long n = 0; n < n_steps; ++n)
+      {
+        const double t = n * dt;
+        // f_ext - f_int summed per slice
+        slice_sums(f_int.begin(), F);
+        for (auto &x : F)
+          x = -x;
+        for (unsigned c = 0; c < 3; ++c)
+          F[3 * n_elements + c] += F_end[c];
+        for (unsigned g = 0; g < ng; ++g)
+          {
+            const unsigned layer = g / 3, c = g % 3;
+            if (layer == 0)
+              V[g] = 0.; // fixed end
+            else if (layer == n_elements && c == 1)
+              {
+                const double v_new = (amplitude * std::sin(omega * (t + dt)) - U[g]) / dt;
+                R                  = M[g] * (v_new - V[g]) / dt - F[g]; // what the driver applies
+                V[g]               = v_new;
+              }
+            else
+              V[g] += dt * F[g] / M[g];
+            U[g] += dt * V[g];
+          }
+        for (unsigned i = 0; i < n_local; ++i)
+          u.begin()[i] = U[group[i]];
+        u_old_g = u_g;
+        u_g     = u;
+        P.internal_force(u_g, u_old_g, f_int, t + dt, dt);
+        P.commit_state();
+
+        const bool cell = (n + 1) % stats_interval == 0 || n + 1 == n_steps;
+        probe(cell, pr);
+        for (unsigned k = 1; k < 13; ++k)
+          if (!std::isfinite(pr[k]))
+            throw NumericalFailure("fem dem rod: non-finite stress or strain at the probe point", n + 1, t + dt);
+        write_row(t + dt, n + 1, R, pr, cell);
+        const auto now = clock::now();
+        if (rank == 0 && (std::chrono::duration<double>(now - last_progress).count() > 10. || n + 1 == n_steps))
+          {
+            last_progress = now;
+            std::cout << "fem dem rod: step " << n + 1 << " / " << n_steps << "  t = " << t + dt
+                      << " s  sigma_yz(probe) = " << pr[1 + 5] << " Pa  wall "
+                      << std::chrono::duration<double>(now - run_start).count() << " s" << std::endl;
+          }
+      }
+    const double wall = prep_seconds + std::chrono::duration<double>(clock::now() - t0).count();
+
+    // Load balance: DEM steps of each rank.
+    const unsigned long        mine = dem_steps();
+    std::vector<unsigned long> per_rank(n_ranks);
+    MPI_Allgather(&mine, 1, MPI_UNSIGNED_LONG, per_rank.data(), 1, MPI_UNSIGNED_LONG, comm);
+    const double total = std::accumulate(per_rank.begin(), per_rank.end(), 0.);
+    const double mean  = total / n_ranks;
+    const double mx    = *std::max_element(per_rank.begin(), per_rank.end());
+
+    Json &s = *ctx.summary;
+    s.set("scene", "fem dem rod").set("ranks", n_ranks).set("cells", static_cast<unsigned long>(P.n_cells_global()));
+    Json &m = s.object("metrics");
+    m.set("steps", n_steps).set("time_step", dt).set("end_time", n_steps * dt);
+    m.set("coarse_critical_time_step_eq_2_65", P.critical_time_step());
+    m.set("coarse_density", P.material->density()).set("coarse_wave_speed", P.wave_speed);
+    m.set("initial_sigma_zz", sigma_zz0);
+    m.set("dem_steps", static_cast<unsigned long>(total));
+    m.set("dem_steps_per_rank", std::vector<double>(per_rank.begin(), per_rank.end()));
+    m.set("dem_steps_max_over_mean", mean > 0 ? mx / mean : 1.);
+    unsigned long updates = 0, unconv = 0;
+    for (auto *x : dems)
+      updates += x->counters().updates, unconv += x->counters().unconverged;
+    m.set("dem_updates", dealii::Utilities::MPI::sum(updates, comm));
+    m.set("dem_relaxations_not_converged", dealii::Utilities::MPI::sum(unconv, comm));
+    if (!dems.empty())
+      {
+        // time steps at both scales (seed eqs. 2.63-2.66)
+        const auto  &cd   = dems.front()->data();
+        const auto  &cs   = dems.front()->settings();
+        const double xi_f = std::max(cs.contact.normal_damping, cs.contact.tangent_damping);
+        const double xi_c = coarse_damping;
+        const double w_c  = 2. / P.critical_time_step(); // undamped omega_max^c of the coarse mesh
+        const double dtc  = 2. / w_c * (std::sqrt(1 + xi_c * xi_c) - xi_c);
+        const double psi  = (std::sqrt(1 + xi_c * xi_c) - xi_c) / (std::sqrt(1 + xi_f * xi_f) - xi_f);
+        m.set("grains", cd.cell.n_grains()).set("porosity", cd.porosity).set("coordination", cd.coordination);
+        m.set("fine_time_step", cd.cell.time_step()).set("fine_critical_time_step_eq_2_63", cd.critical_time_step);
+        m.set("omega_max_fine", cd.omega_max).set("omega_max_coarse", w_c);
+        m.set("coarse_critical_time_step_damped_eq_2_65", dtc);
+        m.set("alpha_eq_2_66", psi * cd.omega_max / w_c).set("psi_eq_2_66", psi);
+        m.set("fine_steps_per_coarse_step_per_point", updates > 0 ? double(mine) / double(updates) : 0.);
+        m.set("dem_density_scaling", cs.density_scaling);
+      }
+    Json &tm = s.object("timers");
+    tm.set("preparation_s", prep_seconds).set("wall_s", wall);
+  }
+} // namespace fracas::femdem
+
+FRACAS_REGISTER_SCENE(fracas::femdem::FemDemRodScene, "fem dem rod",
+                      "Wave propagation in a granular rod (seed §2.3.3): N one-point hexes in a row with DEM cells "
+                      "at the points, fixed end, transverse harmonic end displacement, periodic sides; explicit "
+                      "central difference on the foundation's SolidProblem.")
