@@ -138,36 +138,85 @@ namespace fracas::femdem
     // Owned dofs -> (layer of nodes, component); every layer moves as one slice (periodic sides).
     const unsigned  n_layers = n_elements + 1;
     const double    h        = length / n_elements;
-    VectorType      zpos(P.owned_dofs, comm), comp(P.owned_dofs, comm);
+    VectorType      zpos(P.owned_dofs, comm), comp(P.owned_dofs, comm), corner(P.owned_dofs, comm);
     P.interpolate_nodal([](const dealii::Point<3> &x) { return dealii::Tensor<1, 3>({x[2], x[2], x[2]}); }, zpos);
+    const double W = width;
+    P.interpolate_nodal(
+      [W](const dealii::Point<3> &x) {
+        const double k = (x[0] > 0.5 * W ? 1. : 0.) + (x[1] > 0.5 * W ? 2. : 0.);
+        return dealii::Tensor<1, 3>({k, k, k});
+      },
+      corner);
     P.interpolate_nodal([](const dealii::Point<3> &) { return dealii::Tensor<1, 3>({0., 1., 2.}); }, comp);
-    // Slice sums are taken in global dof order over all dofs (replicated: the rod is small), so
-    // that they do not depend on the partition: 1 and N ranks then run the same arithmetic.
+    // Slice sums add the four corner nodes of a slice in a fixed order (by position, not by dof
+    // number, which depends on the partition), so that 1 and N ranks run the same arithmetic.
     const unsigned        n_local = zpos.locally_owned_size();
-    const unsigned        n_dofs  = P.dof_handler.n_dofs();
-    std::vector<unsigned> group(n_local), global(n_local);
-    std::vector<int>      group_of(n_dofs, -1);
+    const unsigned        ng      = 3 * n_layers;
+    std::vector<unsigned> group(n_local), slot(n_local);
     for (unsigned i = 0; i < n_local; ++i)
       {
-        group[i]            = 3 * static_cast<unsigned>(std::lround(zpos.begin()[i] / h)) + static_cast<unsigned>(comp.begin()[i]);
-        global[i]           = P.owned_dofs.nth_index_in_set(i);
-        group_of[global[i]] = static_cast<int>(group[i]);
+        group[i] = 3 * static_cast<unsigned>(std::lround(zpos.begin()[i] / h)) + static_cast<unsigned>(comp.begin()[i]);
+        slot[i]  = 4 * group[i] + static_cast<unsigned>(corner.begin()[i]);
       }
-    MPI_Allreduce(MPI_IN_PLACE, group_of.data(), n_dofs, MPI_INT, MPI_MAX, comm);
-    const unsigned      ng = 3 * n_layers;
-    std::vector<double> M(ng, 0.), U(ng, 0.), V(ng, 0.), F(ng, 0.), all(n_dofs, 0.);
+    std::vector<double> M(ng, 0.), U(ng, 0.), V(ng, 0.), F(ng, 0.), all(4 * ng, 0.);
+    const double        area = width * width;
     auto                slice_sums = [&](const double *owned, std::vector<double> &out) {
       std::fill(all.begin(), all.end(), 0.);
       for (unsigned i = 0; i < n_local; ++i)
-        all[global[i]] = owned[i];
-      MPI_Allreduce(MPI_IN_PLACE, all.data(), n_dofs, MPI_DOUBLE, MPI_SUM, comm); // one owner per dof: exact
-      std::fill(out.begin(), out.end(), 0.);
-      for (unsigned d = 0; d < n_dofs; ++d)
-        out[group_of[d]] += all[d];
+        all[slot[i]] = owned[i];
+      MPI_Allreduce(MPI_IN_PLACE, all.data(), all.size(), MPI_DOUBLE, MPI_SUM, comm); // one owner per dof: exact
+      for (unsigned g = 0; g < ng; ++g)
+        out[g] = ((all[4 * g] + all[4 * g + 1]) + all[4 * g + 2]) + all[4 * g + 3];
     };
-    slice_sums(P.lumped_mass.begin(), M);
-
+    // Slice masses: rho V / 2 from each element a slice touches (the lumped mass of a box hex is
+    // rho V / 8 per node); SolidProblem's lumped masses, whose last bits depend on the partition,
+    // must sum to the same (checked).
+    slice_sums(P.lumped_mass.begin(), F);
+    const double rho = P.material->density();
+    double       mass_consistency = 0.;
+    for (unsigned g = 0; g < ng; ++g)
+      {
+        const unsigned layer = g / 3;
+        M[g]             = 0.5 * rho * area * h * ((layer > 0 ? 1. : 0.) + (layer < n_elements ? 1. : 0.));
+        mass_consistency = std::max(mass_consistency, std::abs(F[g] - M[g]) / M[g]);
+      }
+    require(mass_consistency < 1e-10, "Scene/Fem dem rod", "the slice masses do not match SolidProblem's lumped mass");
     VectorType u(P.owned_dofs, comm), f_int(P.owned_dofs, comm);
+
+    // The internal force of a slice from the stresses of the two elements it joins: with the four
+    // nodes of a cross-section moving together, the one-point hex's nodal forces V sigma grad N_a
+    // summed over its top nodes are exactly A sigma . e_z (the lateral components cancel, the
+    // hourglass modes are not excited), and -A sigma . e_z over its bottom nodes. Taken from the
+    // point stresses (each has one owner, so gathering them is exact) rather than from the
+    // assembled f_int, whose last bits depend on the partition; SolidProblem's f_int is compared
+    // with it every step (slice_force_consistency in summary.json).
+    std::vector<double> sig_all(6 * n_elements, 0.), F_check(ng, 0.);
+    double              consistency = 0.;
+    auto                slice_forces = [&](std::vector<double> &out) {
+      std::fill(sig_all.begin(), sig_all.end(), 0.);
+      P.for_each_point([&](const dealii::Point<3> &c, double, const QuadraturePointState<3> &q) {
+        const unsigned e = std::min<unsigned>(n_elements - 1, static_cast<unsigned>(c[2] / h));
+        for (unsigned k = 0; k < 6; ++k)
+          sig_all[6 * e + k] = q.stress.access_raw_entry(k);
+      });
+      MPI_Allreduce(MPI_IN_PLACE, sig_all.data(), sig_all.size(), MPI_DOUBLE, MPI_SUM, comm);
+      static constexpr unsigned iz[3] = {4, 5, 2}; // raw entries xz, yz, zz
+      std::fill(out.begin(), out.end(), 0.);
+      for (unsigned e = 0; e < n_elements; ++e)
+        for (unsigned c = 0; c < 3; ++c)
+          {
+            const double f = area * sig_all[6 * e + iz[c]];
+            out[3 * e + c] += f;       // -f_int on the bottom slice of e
+            out[3 * (e + 1) + c] -= f; // -f_int on its top slice
+          }
+      slice_sums(f_int.begin(), F_check);
+      double scale = 0.;
+      for (unsigned g = 0; g < ng; ++g)
+        scale = std::max(scale, std::abs(out[g]));
+      for (unsigned g = 0; g < ng; ++g)
+        consistency = std::max(consistency, std::abs(out[g] + F_check[g]) / std::max(scale, 1e-300));
+    };
+
     VectorType u_g(P.owned_dofs, P.relevant_dofs, comm), u_old_g(P.owned_dofs, P.relevant_dofs, comm);
     const double dt      = time_step;
     const auto   n_steps = static_cast<unsigned long>(std::llround(end_time / dt));
@@ -216,7 +265,6 @@ namespace fracas::femdem
     // raw entries: xx yy zz xy xz yz (tension positive); the end traction sigma_0 . e_z balances
     // f_int of the end slice at u = 0 (its y component is taken by the prescribed motion)
     const double sigma_zz0 = pr[1 + 2];
-    const double area      = width * width;
     const double F_end[3]  = {pr[1 + 4] * area, pr[1 + 5] * area, sigma_zz0 * area};
 
     std::ofstream csv;
@@ -225,7 +273,7 @@ namespace fracas::femdem
         csv.open(dir + "/rod.csv");
         if (!csv)
           throw InputError("Output/Directory", "cannot write " + dir + "/rod.csv");
-        csv << std::setprecision(12)
+        csv << std::setprecision(17)
             << "time,step,u_end_y,reaction_end_y,u_probe_y,eps_zz,gamma_yz,sigma_zz,sigma_yz,sigma_xx,sigma_yy,"
                "porosity,coordination,mechanical_coordination,dem_steps,wall_s\n";
       }
@@ -252,10 +300,8 @@ namespace fracas::femdem
     for (unsigned long n = 0; n < n_steps; ++n)
       {
         const double t = n * dt;
-        // f_ext - f_int summed per slice
-        slice_sums(f_int.begin(), F);
-        for (auto &x : F)
-          x = -x;
+        // f_ext - f_int per slice, f_int from the element stresses (see slice_forces)
+        slice_forces(F);
         for (unsigned c = 0; c < 3; ++c)
           F[3 * n_elements + c] += F_end[c];
         for (unsigned g = 0; g < ng; ++g)
@@ -312,6 +358,8 @@ namespace fracas::femdem
     m.set("coarse_critical_time_step_eq_2_65", P.critical_time_step());
     m.set("coarse_density", P.material->density()).set("coarse_wave_speed", P.wave_speed);
     m.set("initial_sigma_zz", sigma_zz0);
+    m.set("slice_mass_consistency", mass_consistency);
+    m.set("slice_force_consistency", consistency); // max |A sigma . e_z - sum f_int| / max slice force
     m.set("dem_steps", static_cast<unsigned long>(total));
     m.set("dem_steps_per_rank", std::vector<double>(per_rank.begin(), per_rank.end()));
     m.set("dem_steps_max_over_mean", mean > 0 ? mx / mean : 1.);

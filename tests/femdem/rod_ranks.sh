@@ -13,10 +13,11 @@ set -- --set "$S/Length=0.04" --set "$S/Elements=4" --set "$S/End time=1.2e-5" -
 OMP_NUM_THREADS=1 "$FD" "$PRM" --output-dir "$W/np1" "$@" > "$W/np1.log" 2>&1 || { cat "$W/np1.log"; exit 1; }
 OMP_NUM_THREADS=1 $MPI -np 2 "$FD" "$PRM" --output-dir "$W/np2" "$@" > "$W/np2.log" 2>&1 || { cat "$W/np2.log"; exit 1; }
 python3 - "$W/np1/rod.csv" "$W/np2/rod.csv" <<'PY'
-# The slice forces are summed in global dof order, but SolidProblem's assembled nodal forces differ
-# between partitions in the last bit (the order in which cell and hourglass contributions meet), so
-# 1 and 2 ranks agree to rounding, not bit for bit: stresses within 1e-6 of the pressure, motions
-# within 1e-6 of the amplitude, the same DEM step count.
+# The scene's slice masses, forces and sums are partition-independent, but SolidProblem's point
+# strains are not in the last bit (on 2 ranks the end element's eps_yy is -5.4e-20 instead of 0 at
+# step 1), so 1 and 2 ranks agree to rounding, not bit for bit: stresses within 1e-6 of the
+# pressure, motions within 1e-6 of the amplitude, the same DEM step count (over the full rod the
+# DEM amplifies these bits: results/fem_dem_rod.md).
 import csv, sys
 a, b = (list(csv.DictReader(open(f))) for f in sys.argv[1:3])
 assert len(a) == len(b) == 13, (len(a), len(b))  # steps 0..12

@@ -12,7 +12,9 @@
 // difference (v_{n+1/2} = v_{n-1/2} + dt M^-1 (f_ext - f_int), u_{n+1} = u_n + dt v_{n+1/2}),
 // written out here because the foundation's integrator has no time function for a prescribed
 // displacement (only linear ramps); it calls SolidProblem::internal_force and commit_state as
-// the foundation's integrator does.
+// the foundation's integrator does. The slice forces are A sigma . e_z of the elements' point
+// stresses, which is what the assembled f_int sums to over a slice (checked every step), but
+// independent of the partition: 1 and N MPI ranks run bit-identical arithmetic.
 //
 // Output: rod.csv (every step: the element-9 point's strain and stress, the end displacement and
 // reaction; every `Cell statistics interval` steps its cell's porosity and coordination number),
