@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -286,6 +287,29 @@ namespace fracas
         if (!std::isfinite(v))
           return false;
       return true;
+    }
+
+    void write_fits_csv(const std::string &path, const Parameters &start, const Parameters &calibrated,
+                        const IntegratorSettings &settings, const std::vector<DatabaseEntry> &db)
+    {
+      const auto    p_start = predictions(start, settings, db);
+      const auto    p_cal   = predictions(calibrated, settings, db);
+      std::ofstream f(path);
+      if (!f)
+        throw std::runtime_error("cannot write " + path);
+      f.precision(8);
+      f << "test,set,type,e0,p0,x,q_data,q_start,q_calibrated,y2_name,y2_data,y2_start,y2_calibrated\n";
+      for (unsigned int k = 0; k < db.size(); ++k)
+        for (unsigned int i = 0; i < db[k].data.records.size(); ++i)
+          {
+            const auto &d = db[k].data.records[i], &s = p_start[k].records[i], &m = p_cal[k].records[i];
+            const bool  dr = is_drained(db[k].test.type);
+            const bool  ss = db[k].test.type == TestType::undrained_simple_shear;
+            f << db[k].name << ',' << db[k].set << ',' << to_string(db[k].test.type) << ',' << db[k].test.e0 << ','
+              << db[k].test.p0 << ',' << (ss ? d.gamma : d.eps_a) << ',' << d.q << ',' << s.q << ',' << m.q << ','
+              << (dr ? "e" : "p") << ',' << (dr ? d.e : d.p) << ',' << (dr ? s.e : s.p) << ',' << (dr ? m.e : m.p)
+              << "\n";
+          }
     }
 
     std::vector<LabResult> predictions(const Parameters &theta, const IntegratorSettings &settings,

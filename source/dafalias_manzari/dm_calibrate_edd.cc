@@ -186,22 +186,7 @@ int main(int argc, char **argv)
           c << e.name << ',' << e.source << ',' << e.set << ',' << e.test.e0 << ',' << e.test.p0 << ','
             << f_of(start, set, e) << ',' << f_of(rep.calibrated, set, e) << "\n";
       }
-      {
-        const auto    p_start = predictions(start, set, db);
-        const auto    p_cal   = predictions(rep.calibrated, set, db);
-        std::ofstream f(out + "/fits.csv");
-        f.precision(8);
-        f << "test,set,type,e0,p0,x,q_data,q_start,q_calibrated,y2_name,y2_data,y2_start,y2_calibrated\n";
-        for (unsigned int k = 0; k < db.size(); ++k)
-          for (unsigned int i = 0; i < db[k].data.records.size(); ++i)
-            {
-              const auto &d = db[k].data.records[i], &s = p_start[k].records[i], &m = p_cal[k].records[i];
-              const bool  dr = is_drained(db[k].test.type);
-              f << db[k].name << ',' << db[k].set << ',' << to_string(db[k].test.type) << ',' << db[k].test.e0 << ','
-                << db[k].test.p0 << ',' << d.eps_a << ',' << d.q << ',' << s.q << ',' << m.q << ',' << (dr ? "e" : "p")
-                << ',' << (dr ? d.e : d.p) << ',' << (dr ? s.e : s.p) << ',' << (dr ? m.e : m.p) << "\n";
-            }
-      }
+      write_fits_csv(out + "/fits.csv", start, rep.calibrated, set, db);
       std::vector<std::tuple<double, unsigned int, unsigned int>> pairs;
       for (unsigned int a = 0; a < free.size(); ++a)
         for (unsigned int b = a + 1; b < free.size(); ++b)

@@ -441,23 +441,7 @@ int main(int argc, char **argv)
       c << Parameters::names()[i] << ',' << truth[i] << ',' << start[i] << ',' << rep.calibrated[i] << ','
         << rep.std_error[i] << ',' << (rep.calibrated_flag[i] ? 1 : 0) << ',' << se_all[i] << "\n";
   }
-  {
-    const auto    p_start = predictions(start, set, db);
-    const auto    p_cal   = predictions(rep.calibrated, set, db);
-    std::ofstream f(out + "/dafalias_manzari_fits.csv");
-    f.precision(8);
-    f << "test,set,type,e0,p0,x,q_data,q_start,q_calibrated,y2_name,y2_data,y2_start,y2_calibrated\n";
-    for (unsigned int k = 0; k < db.size(); ++k)
-      for (unsigned int i = 0; i < db[k].data.records.size(); ++i)
-        {
-          const auto &d = db[k].data.records[i], &s = p_start[k].records[i], &m = p_cal[k].records[i];
-          const bool  dr = is_drained(db[k].test.type);
-          const bool  ss = db[k].test.type == TestType::undrained_simple_shear;
-          f << db[k].name << ',' << db[k].set << ',' << to_string(db[k].test.type) << ',' << db[k].test.e0 << ','
-            << db[k].test.p0 << ',' << (ss ? d.gamma : d.eps_a) << ',' << d.q << ',' << s.q << ',' << m.q << ','
-            << (dr ? "e" : "p") << ',' << (dr ? d.e : d.p) << ',' << (dr ? s.e : s.p) << ',' << (dr ? m.e : m.p) << "\n";
-        }
-  }
+  write_fits_csv(out + "/dafalias_manzari_fits.csv", start, rep.calibrated, set, db);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::ofstream s(out + "/dafalias_manzari_summary.txt");
   s << "residuals " << rep.n_residuals << " (training)\n";

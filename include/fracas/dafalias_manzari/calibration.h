@@ -51,6 +51,12 @@ namespace fracas
     /** The model's predicted curves (same abscissae as the data) for plots. */
     std::vector<LabResult> predictions(const Parameters &theta, const IntegratorSettings &settings,
                                        const std::vector<DatabaseEntry> &db);
+    /** Writes the data and the curves of θ_start and θ_calibrated side by side (for the fit
+        plots of scripts/dm_plots.py): test,set,type,e0,p0,x,q_data,q_start,q_calibrated,y2_name,
+        y2_data,y2_start,y2_calibrated, with x = γ for simple shear and ε_a otherwise, y2 = e for
+        drained and p for undrained tests. Throws std::runtime_error if the file cannot be written. */
+    void write_fits_csv(const std::string &path, const Parameters &start, const Parameters &calibrated,
+                        const IntegratorSettings &settings, const std::vector<DatabaseEntry> &db);
 
     /**
      * Critical-state line (eq. 3.8, e_c = e0_c - λ_c (p/p_at)^ξ) in better-conditioned variables for
