@@ -63,3 +63,16 @@ def finish():
 
 def prm_path(*parts):
     return os.path.join(ROOT, *parts)
+
+
+def crack_columns(out, damage=0.5, depth_fraction=0.5):
+    """The x of every column of cells in <out>/damage_cells.csv (x,y,damage,...) whose damage
+    exceeds `damage` over at least `depth_fraction` of the depth (four-point bending: a crack;
+    the bearing damage under the supports is one cell deep and is not one)."""
+    cols = {}
+    with open(os.path.join(out, "damage_cells.csv")) as f:
+        next(f)
+        for line in f:
+            x, y, w = map(float, line.split(",")[:3])
+            cols.setdefault(round(x, 7), []).append(w)
+    return sorted(x for x, ws in cols.items() if sum(1 for v in ws if v > damage) >= depth_fraction * len(ws))

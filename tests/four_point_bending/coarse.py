@@ -41,14 +41,8 @@ if rc == 0:
           "most damaged cell between the loading points (x = %.1f mm)" % (m["max_damage_x"] * 1e3))
     # Cracks: columns of cells (same x) with damage > 0.5 over at least half the depth (the
     # bearing damage under the supports is one cell deep and is not a crack).
-    cols = {}
-    with open(os.path.join(out, "damage_cells.csv")) as f:
-        next(f)
-        for line in f:
-            x, y, w = map(float, line.split(",")[:3])
-            cols.setdefault(round(x, 7), []).append(w)
-    cracks = [x for x, ws in cols.items() if sum(1 for w in ws if w > 0.5) >= 0.5 * len(ws)]
-    print("crack columns at x =", ", ".join("%.2f mm" % (x * 1e3) for x in sorted(cracks)))
+    cracks = crack_columns(out)
+    print("crack columns at x =", ", ".join("%.2f mm" % (x * 1e3) for x in cracks))
     check(len(cracks) > 0 and all(m["x_load_left"] - 1e-6 <= x <= m["x_load_right"] + 1e-6 for x in cracks),
           "every crack column lies in the constant-moment zone between the loading points, plates included")
     check(s["energy_balance_error_max"] < 1e-3, "energy balance %.2e" % s["energy_balance_error_max"])

@@ -39,14 +39,8 @@ if rc == 0:
     check(abs(d[i] - REF["disp_at_peak_mm"]) < 0.005, "displacement at peak %.4f vs %.4f mm" % (d[i], REF["disp_at_peak_mm"]))
     check(abs(diss / REF["dissipated_J"] - 1) < 0.02, "dissipated %.5g J vs reference %.5g J (2 %%)" % (diss, REF["dissipated_J"]))
     m = s["metrics"]
-    cols = {}
-    with open(os.path.join(out, "damage_cells.csv")) as f:
-        next(f)
-        for line in f:
-            x, y, w = map(float, line.split(",")[:3])
-            cols.setdefault(round(x, 7), []).append(w)
-    cracks = [x for x, ws in cols.items() if sum(1 for w in ws if w > 0.5) >= 0.5 * len(ws)]
-    print("crack columns at x =", ", ".join("%.2f mm" % (x * 1e3) for x in sorted(cracks)))
+    cracks = crack_columns(out)
+    print("crack columns at x =", ", ".join("%.2f mm" % (x * 1e3) for x in cracks))
     check(len(cracks) > 0 and all(m["x_load_left"] - 1e-6 <= x <= m["x_load_right"] + 1e-6 for x in cracks),
           "every crack column lies between the loading points, plates included")
     check(s["energy_balance_error_max"] < 1e-3, "energy balance %.2e" % s["energy_balance_error_max"])
