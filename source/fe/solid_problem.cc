@@ -74,6 +74,7 @@ namespace fracas
 
     prm.enter_subsection("Material model");
     material_name = prm.get("Model name");
+    const std::string base_material_name = material_name;
     material = MaterialRegistry<dim>::instance().create(material_name, "Material model/Model name");
     prm.enter_subsection(MaterialRegistry<dim>::subsection_name(material_name));
     material->parse_parameters(prm);
@@ -135,7 +136,37 @@ namespace fracas
               }
           }
         TimerOutput::Scope t(timer, "nonlocal setup");
-        nonlocal = std::make_unique<NonlocalPointField<dim>>(comm, positions, states, request);
+        // A radius the operator refuses (no neighbour at all, or weights too large for the
+        // machine) is bad input, reported before any output is written.
+        const std::string radius_parameter =
+          "Material model/" + MaterialRegistry<dim>::subsection_name(base_material_name) + "/Nonlocal radius";
+        try
+          {
+            nonlocal = std::make_unique<NonlocalPointField<dim>>(comm, positions, states, request);
+          }
+        catch (const std::length_error &e)
+          {
+            throw InputError(radius_parameter, e.what());
+          }
+        catch (const std::invalid_argument &e)
+          {
+            throw InputError(radius_parameter, e.what());
+          }
+        // R below the spacing of the quadrature points: no point has a neighbour, every average
+        // is the point's own value and the regularization silently does nothing.
+        const unsigned long n_points_total =
+          Utilities::MPI::sum<unsigned long>(positions.size(), comm);
+        const unsigned long n_pairs_total =
+          Utilities::MPI::sum<unsigned long>(nonlocal->op().n_pairs(), comm);
+        if (n_points_total > 1 && n_pairs_total == 0)
+          {
+            std::ostringstream m;
+            m << "the nonlocal radius R = " << request.radius << " m: none of the " << n_points_total
+              << " quadrature points has a neighbour within R, so every average would be the "
+                 "point's own value and the regularization would do nothing. R must exceed the "
+                 "spacing of the quadrature points (it is meant to be a few element sizes)";
+            throw InputError(radius_parameter, m.str());
+          }
       }
   }
 

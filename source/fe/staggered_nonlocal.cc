@@ -6,7 +6,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iomanip>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -25,6 +28,39 @@ namespace fracas
           d2 += e * e;
         }
       return std::sqrt(d2);
+    }
+
+    /** MemAvailable of /proc/meminfo in bytes, 0 where it cannot be read. */
+    double available_memory_bytes()
+    {
+      std::ifstream in("/proc/meminfo");
+      std::string   key, unit;
+      double        kb = 0.;
+      while (in >> key >> kb >> unit)
+        if (key == "MemAvailable:")
+          return kb * 1024.;
+      return 0.;
+    }
+
+    std::string radius_message(const double R)
+    {
+      std::ostringstream s;
+      s << "the nonlocal radius R = " << R << " m";
+      return s.str();
+    }
+
+    std::string format_gb(const double bytes)
+    {
+      std::ostringstream s;
+      s << std::setprecision(3) << bytes / (1024. * 1024. * 1024.);
+      return s.str();
+    }
+
+    std::string format_count(const double n)
+    {
+      std::ostringstream s;
+      s << std::setprecision(3) << n;
+      return s.str();
     }
   } // namespace
 
@@ -141,6 +177,7 @@ namespace fracas
     // ---- normalized weights, eq. 4.42, over the points that exist -------------------------
     row.assign(1, 0);
     self.resize(n_local);
+    double mean_estimate = 0.;
     // Reserve the CSR from the mean point density (a ball of radius R around each point), so that
     // it is not copied while it grows (at R = 6 h it holds ~430 entries per point).
     if (n_all > 1)
@@ -154,9 +191,32 @@ namespace fracas
             volume *= std::max(hi - lo[d], R);
           }
         const double ball = dim == 2 ? M_PI * R * R : 4. / 3. * M_PI * R * R * R;
-        const double mean = std::min<double>(n_all, 1.1 * n_all * ball / volume);
-        col.reserve(static_cast<std::size_t>(n_local * mean));
-        weight.reserve(static_cast<std::size_t>(n_local * mean));
+        mean_estimate     = std::min<double>(n_all, 1.1 * n_all * ball / volume);
+      }
+    // A huge R: every point neighbours most of the body and the CSR grows as n^2. Refuse it
+    // (collectively, on the estimate summed over the ranks) before allocating, when it would
+    // take more than half of the memory this machine has available.
+    {
+      double bytes = n_local * mean_estimate * (sizeof(unsigned int) + sizeof(double));
+      MPI_Allreduce(MPI_IN_PLACE, &bytes, 1, MPI_DOUBLE, MPI_SUM, comm);
+      const double available = available_memory_bytes();
+      if (available > 0. && bytes > 0.5 * available)
+        throw std::length_error(radius_message(R) + " gives about " + format_count(mean_estimate) +
+                                " neighbours per quadrature point: the weights would take about " +
+                                format_gb(bytes) + " GB, more than half of the " + format_gb(available) +
+                                " GB available. R is meant to be a few element sizes (the "
+                                "characteristic length of the material)");
+    }
+    try
+      {
+        col.reserve(static_cast<std::size_t>(n_local * mean_estimate));
+        weight.reserve(static_cast<std::size_t>(n_local * mean_estimate));
+      }
+    catch (const std::bad_alloc &)
+      {
+        throw std::length_error(radius_message(R) + ": the neighbour weights (about " +
+                                format_count(mean_estimate) +
+                                " per quadrature point) cannot be allocated");
       }
     std::vector<unsigned int> idx;
     std::vector<double>       w;

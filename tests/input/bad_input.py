@@ -36,6 +36,17 @@ cases = [
     ("undeclared --set", base, ["Output/Colour=red"], ["Output/Colour"]),
     ("orthotropic not positive definite", prm_path("tests", "mpi", "loaded_plate.prm"), ["Material model/Linear orthotropic/nu12=0.99"], ["Linear orthotropic", "positive definite"]),
     ("missing prm file", "/nonexistent/run.prm", [], ["/nonexistent/run.prm", "cannot open"]),
+    # Staggered nonlocal at the extremes of R: smaller than the spacing of the quadrature points
+    # (the operator would silently do nothing) and so large that the weights of every pair of
+    # points (200 x 200 cells: 160,000 points) exceed the machine's memory.
+    ("nonlocal radius below the point spacing", prm_path("prm", "kalthoff.prm"),
+     ["Scene/Kalthoff/Cells=25", "Material model/Orthotropic damage/Regularization=staggered nonlocal",
+      "Material model/Orthotropic damage/Nonlocal radius=1e-5"],
+     ["Orthotropic damage/Nonlocal radius", "has a neighbour within R"]),
+    ("nonlocal radius beyond memory", prm_path("prm", "kalthoff.prm"),
+     ["Scene/Kalthoff/Cells=200", "Material model/Orthotropic damage/Regularization=staggered nonlocal",
+      "Material model/Orthotropic damage/Nonlocal radius=1"],
+     ["Orthotropic damage/Nonlocal radius", "GB available"]),
 ]
 
 for name, text, sets, expected in cases:
