@@ -49,9 +49,12 @@ endforeach()
 get_property(FRACAS_PLUGIN_LIBS GLOBAL PROPERTY FRACAS_PLUGIN_LIBS)
 
 add_executable(fracas ${CMAKE_SOURCE_DIR}/source/app/main.cc)
-# --no-as-needed: plugin libraries are loaded (and register themselves) although main never
-# names one of their symbols.
-target_link_libraries(fracas fracas_core -Wl,--no-as-needed ${FRACAS_PLUGIN_LIBS} -Wl,--as-needed)
+# --no-as-needed for the whole link: plugin libraries are loaded (and register themselves)
+# although main never names one of their symbols. (Bracketing only the plugin list between
+# --no-as-needed and --as-needed lost fracas_dem: CMake moved it behind the bracket, as a
+# dependency of fracas_femdem, and the 'dem laboratory' scene was missing from fracas.)
+target_link_libraries(fracas fracas_core ${FRACAS_PLUGIN_LIBS})
+target_link_options(fracas PRIVATE "LINKER:--no-as-needed")
 deal_ii_setup_target(fracas)
 
 enable_testing()

@@ -1,5 +1,5 @@
 // fracas-dem-lab FILE.prm: runs the "dem laboratory" scene of a .prm directly (Scene/Dem laboratory),
-// for the result scripts until the fracas driver runs non-finite-element scenes.
+// for the result scripts; `fracas FILE.prm` runs the same scene (libfracas_dem is linked into it).
 #include <fracas/core/input_error.h>
 #include <fracas/core/json.h>
 #include <fracas/dem/laboratory_scene.h>
