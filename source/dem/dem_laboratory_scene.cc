@@ -20,12 +20,19 @@ namespace fracas::dem
     using dealii::Patterns::Double;
     using dealii::Patterns::Integer;
     prm.declare_entry("Test", "compaction",
-                      dealii::Patterns::Selection("compaction|moduli|biaxial|triaxial|simple shear|cyclic simple shear"),
+                      dealii::Patterns::Selection("compaction|moduli|biaxial|triaxial|simple shear|cyclic simple shear|strain path"),
                       "compaction: pack a sparse cloud to the target pressure; moduli: K (uniform compression) and "
                       "G (simple shear) at small strain; biaxial: plane-strain compression along y at constant "
                       "sigma_xx; triaxial: compression along y at constant sigma_xx = sigma_zz; simple shear: "
                       "constant-volume simple shear gamma_xy; cyclic simple shear: constant volume, amplitude = "
-                      "Final strain.");
+                      "Final strain; strain path: the cell follows the strain history of Strain path file, "
+                      "fully strain controlled (no servo), one increment per row.");
+    prm.declare_entry("Strain path file", "", dealii::Patterns::Anything(),
+                      "Test = strain path: a CSV file with a header row naming any of the columns eps_xx, eps_yy, "
+                      "eps_zz, eps_xy, eps_yz, eps_xz (absent columns are 0): the cumulative small strain (tensor "
+                      "shear components, the integral of the velocity gradient) at the end of each increment; row "
+                      "k is reached from row k-1 (from 0 for the first row) by one increment applied "
+                      "proportionally over Apply steps and relaxed. E.g. a FEM x DEM point's history.");
     prm.declare_entry("Initial state", "", dealii::Patterns::FileName(),
                       "A saved unit-cell state to start from; empty: generate and compact a packing first.");
     prm.declare_entry("Save state", "", dealii::Patterns::FileName(), "Write the final state here (binary).");
@@ -72,6 +79,9 @@ namespace fracas::dem
     test          = prm.get("Test");
     initial_state = prm.get("Initial state");
     save_state    = prm.get("Save state");
+    strain_path_file = prm.get("Strain path file");
+    require(test != "strain path" || !strain_path_file.empty(), where + "Strain path file",
+            "Test = strain path needs a file");
     n_grains      = prm.get_integer("Number of grains");
     d_min         = prm.get_double("Minimum diameter");
     d_max         = prm.get_double("Maximum diameter");
@@ -100,7 +110,8 @@ namespace fracas::dem
     require(pressure > 0, where + "Target pressure", "must be positive");
     strain_increment = prm.get_double("Strain increment");
     final_strain     = prm.get_double("Final strain");
-    require(test == "compaction" || test == "moduli" || strain_increment > 0, where + "Strain increment",
+    require(test == "compaction" || test == "moduli" || test == "strain path" || strain_increment > 0,
+            where + "Strain increment",
             "must be positive");
     modulus_strain   = prm.get_double("Modulus strain");
     apply_steps      = prm.get_integer("Apply steps");
@@ -147,6 +158,61 @@ namespace fracas::dem
         out.flush();
       }
     };
+  } // namespace
+
+  namespace
+  {
+    // The cumulative strains of a strain-path file (see the parameter "Strain path file").
+    std::vector<Eigen::Matrix3d> read_strain_path(const std::string &file)
+    {
+      std::ifstream in(file);
+      if (!in)
+        throw fracas::InputError(where + "Strain path file", "cannot open " + file);
+      auto split = [](const std::string &line) {
+        std::vector<std::string> v;
+        std::stringstream        ss(line);
+        std::string              c;
+        while (std::getline(ss, c, ','))
+          v.push_back(c);
+        return v;
+      };
+      std::string line;
+      std::getline(in, line);
+      const auto  head   = split(line);
+      const char *name[6] = {"eps_xx", "eps_yy", "eps_zz", "eps_xy", "eps_yz", "eps_xz"};
+      const int   ii[6] = {0, 1, 2, 0, 1, 0}, jj[6] = {0, 1, 2, 1, 2, 2};
+      int         col[6];
+      bool        any = false;
+      for (int k = 0; k < 6; ++k)
+        {
+          col[k] = -1;
+          for (unsigned c = 0; c < head.size(); ++c)
+            if (head[c] == name[k])
+              col[k] = c;
+          any = any || col[k] >= 0;
+        }
+      if (!any)
+        throw fracas::InputError(where + "Strain path file", file + ": the header names none of eps_xx ... eps_xz");
+      std::vector<Eigen::Matrix3d> path;
+      while (std::getline(in, line))
+        {
+          if (line.empty())
+            continue;
+          const auto      v = split(line);
+          Eigen::Matrix3d e = Eigen::Matrix3d::Zero();
+          for (int k = 0; k < 6; ++k)
+            if (col[k] >= 0)
+              {
+                if (col[k] >= int(v.size()))
+                  throw fracas::InputError(where + "Strain path file", file + ": short row " + std::to_string(path.size() + 1));
+                e(ii[k], jj[k]) = e(jj[k], ii[k]) = std::stod(v[col[k]]);
+              }
+          path.push_back(e);
+        }
+      if (path.empty())
+        throw fracas::InputError(where + "Strain path file", file + " has no rows");
+      return path;
+    }
   } // namespace
 
   void LaboratoryScene::run(fracas::RunContext &ctx)
@@ -241,6 +307,29 @@ namespace fracas::dem
         total_steps += rn.steps + rk.steps + rg.steps;
         if (metr)
           metr->set("bulk_modulus", K).set("shear_modulus", G);
+      }
+    else if (test == "strain path")
+      {
+        // the cell follows a given strain history, fully strain controlled (e.g. the strain path a
+        // FEM x DEM point went through, to drive the pure-DEM cell along it)
+        const auto      path = read_strain_path(strain_path_file);
+        Csv             csv(dir + "/dem_strain_path.csv");
+        IncrementReport rep;
+        csv.row(0, rep, cell, H0);
+        Eigen::Matrix3d prev          = Eigen::Matrix3d::Zero();
+        unsigned long   not_converged = 0;
+        for (unsigned long k = 1; k <= path.size(); ++k)
+          {
+            MixedControl mc;
+            mc.strain_increment = path[k - 1] - prev;
+            prev                = path[k - 1];
+            rep                 = quasi_static_increment(cell, mc, apply_steps, relax);
+            total_steps += rep.steps;
+            not_converged += rep.converged ? 0 : 1;
+            csv.row(k, rep, cell, H0);
+          }
+        if (metr)
+          metr->set("increments", path.size()).set("increments_not_converged", not_converged);
       }
     else if (test != "compaction")
       {

@@ -29,6 +29,10 @@ namespace fracas::femdem
                       "shear: constant-volume simple shear u_x = gamma y on every boundary node; footing: "
                       "compression of the top face over x in [0, Footing width * Lx], pressure on the rest of "
                       "the top, rollers on the other faces, plane strain.");
+    prm.declare_entry("Lateral face", "free", dealii::Patterns::Selection("free|flat"),
+                      "biaxial: free: the nodes of the pressure face x = Lx move independently (the face can "
+                      "shear: sigma_xy -> 0); flat: they move together in x, so the element is not sheared "
+                      "(eps_xy = eps_xz = 0), the kinematics of the periodic DEM cell in the laboratory test.");
     prm.declare_entry("Lengths", "0.01, 0.01, 0.01", dealii::Patterns::List(Double(0), 3, 3), "Lx, Ly, Lz (m).");
     prm.declare_entry("Cells", "1, 1, 1", dealii::Patterns::List(Integer(1), 3, 3), "Elements along x, y, z.");
     prm.declare_entry("Confining pressure", "416e3", Double(0), "Pa (seed §2.3: 416 kPa).");
@@ -82,6 +86,7 @@ namespace fracas::femdem
     stop_after       = prm.get_integer("Stop after increment");
     checkpoint_file  = prm.get("Checkpoint file");
     restart_file     = prm.get("Restart file");
+    flat_lateral_face = prm.get("Lateral face") == "flat";
     criterion        = prm.get("Adaptive criterion");
     threshold        = prm.get_double("Adaptive threshold");
     neighbour_radius = prm.get_double("Neighbour radius");
@@ -113,6 +118,7 @@ namespace fracas::femdem
     using QB = QuasiStaticBox;
     std::vector<QB::Displacement> d;
     std::vector<QB::Pressure>     p;
+    std::vector<QB::Tie>          ties;
     unsigned int                  response_bc = 0;
     if (test == "biaxial")
       {
@@ -122,6 +128,8 @@ namespace fracas::femdem
         d.push_back({QB::z_min, 2});
         d.push_back({QB::z_max, 2});
         p.push_back({QB::x_max, pressure});
+        if (flat_lateral_face)
+          ties.push_back({QB::x_max, 0});
         response_bc = 1;
       }
     else if (test == "simple shear")
@@ -148,7 +156,7 @@ namespace fracas::femdem
         p.push_back({QB::y_max, pressure});
         response_bc = 0;
       }
-    box.set_boundary_conditions(d, p);
+    box.set_boundary_conditions(d, p, ties);
     box.set_tolerance(tolerance, pressure, max_iterations);
     if (!restart_file.empty())
       {
@@ -168,7 +176,7 @@ namespace fracas::femdem
       throw InputError("output directory", "cannot write " + dir + "/history.csv");
     h << std::setprecision(17);
     h << "increment,strain,response,iterations,converged,residual,sigma_xx,sigma_yy,sigma_zz,sigma_xy,sigma_yz,"
-         "sigma_xz,eps_xx,eps_yy,eps_xy,dem_points,dem_share,dem_steps,wall_s\n";
+         "sigma_xz,eps_xx,eps_yy,eps_xy,dem_points,dem_share,dem_steps,wall_s,eps_zz,eps_yz,eps_xz\n";
     // DEM RVEs of the material (for counters and time steps)
     std::vector<const DemRVE<3> *> dems;
     const DemElasticRVE<3>        *elastic = nullptr;
@@ -257,7 +265,8 @@ namespace fracas::femdem
         h << k << ',' << lambda << ',' << response << ',' << box.last_iterations() << ',' << (ok ? 1 : 0) << ','
           << box.residual_norm() << ',' << s[0][0] << ',' << s[1][1] << ',' << s[2][2] << ',' << s[0][1] << ','
           << s[1][2] << ',' << s[0][2] << ',' << e[0][0] << ',' << e[1][1] << ',' << e[0][1] << ',' << n_dem << ','
-          << double(n_dem) / box.n_points() << ',' << dem_steps() << ',' << wall << '\n';
+          << double(n_dem) / box.n_points() << ',' << dem_steps() << ',' << wall << ',' << e[2][2] << ',' << e[1][2]
+          << ',' << e[0][2] << '\n';
         h.flush();
         if (stop_after > 0 && k >= stop_after)
           break;

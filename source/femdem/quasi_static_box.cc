@@ -84,7 +84,8 @@ namespace fracas::femdem
     return std::abs(x[node][axis] - bound) < 1e-9 * L[axis];
   }
 
-  void QuasiStaticBox::set_boundary_conditions(const std::vector<Displacement> &d, const std::vector<Pressure> &p)
+  void QuasiStaticBox::set_boundary_conditions(const std::vector<Displacement> &d, const std::vector<Pressure> &p,
+                                               const std::vector<Tie> &ties)
   {
     disp = d;
     pres = p;
@@ -98,10 +99,27 @@ namespace fracas::femdem
               continue;
             prescribed[3 * v + bc.component] = b;
           }
-    free_dofs.clear();
+    // unknowns: one per free dof, except that the free dofs of a tied face component share one
+    std::vector<int> group(n_dof, -1);
+    for (unsigned t = 0; t < ties.size(); ++t)
+      for (unsigned v = 0; v < n_nodes; ++v)
+        if (on_face(v, ties[t].face) && prescribed[3 * v + ties[t].component] < 0)
+          group[3 * v + ties[t].component] = t;
+    unknowns.clear();
+    std::vector<int> unknown_of_tie(ties.size(), -1);
     for (unsigned i = 0; i < n_dof; ++i)
       if (prescribed[i] < 0)
-        free_dofs.push_back(i);
+        {
+          if (group[i] < 0)
+            unknowns.push_back({i});
+          else if (unknown_of_tie[group[i]] < 0)
+            {
+              unknown_of_tie[group[i]] = unknowns.size();
+              unknowns.push_back({i});
+            }
+          else
+            unknowns[unknown_of_tie[group[i]]].push_back(i);
+        }
     // pressure loads: -p n A/4 on the four nodes of each element face
     f_ext.setZero();
     for (const auto &pr : pres)
@@ -151,11 +169,13 @@ namespace fracas::femdem
                     kab += k_hg * gam[m][a] * gam[m][b];
                 K(3 * e[a] + i, 3 * e[b] + k) += kab;
               }
-    const unsigned  nf = free_dofs.size();
-    Eigen::MatrixXd Kf(nf, nf);
+    const unsigned  nf = unknowns.size();
+    Eigen::MatrixXd Kf = Eigen::MatrixXd::Zero(nf, nf);
     for (unsigned i = 0; i < nf; ++i)
       for (unsigned j = 0; j < nf; ++j)
-        Kf(i, j) = K(free_dofs[i], free_dofs[j]);
+        for (const unsigned a : unknowns[i])
+          for (const unsigned b : unknowns[j])
+            Kf(i, j) += K(a, b);
     Jinv  = nf ? Eigen::MatrixXd(Kf.inverse()) : Eigen::MatrixXd();
     K0inv = Jinv;
   }
@@ -227,7 +247,7 @@ namespace fracas::femdem
     // is at most 3x the largest prescribed displacement change of the increment (a diverging
     // iterate would otherwise blow a DEM cell up), and K_0^-1 is restored when the residual grows.
     const double step_cap = 3. * std::max(du_prescribed, 1e-5 * std::min({h[0], h[1], h[2]}));
-    const unsigned  nf    = free_dofs.size();
+    const unsigned  nf    = unknowns.size();
     const double    limit = tol * sigma_ref * std::min({h[0] * h[1], h[1] * h[2], h[0] * h[2]});
     Eigen::VectorXd r(nf), r_prev(nf), du(nf);
     Eigen::VectorXd Fv;
@@ -238,7 +258,11 @@ namespace fracas::femdem
         Fv = internal_force(u) - f_ext;
         ++iterations;
         for (unsigned k = 0; k < nf; ++k)
-          r[k] = Fv[free_dofs[k]];
+          {
+            r[k] = 0.;
+            for (const unsigned i : unknowns[k])
+              r[k] += Fv[i];
+          }
         last_residual = nf ? r.lpNorm<Eigen::Infinity>() : 0.;
         if (last_residual <= limit)
           {
@@ -263,7 +287,8 @@ namespace fracas::femdem
         if (step > step_cap)
           du *= step_cap / step;
         for (unsigned k = 0; k < nf; ++k)
-          u[free_dofs[k]] += du[k];
+          for (const unsigned i : unknowns[k])
+            u[i] += du[k];
         r_prev = r;
       }
     all_iterations += iterations;

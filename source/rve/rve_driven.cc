@@ -139,12 +139,18 @@ namespace fracas
           else if (switch_to >= 0 && rec->committed->strain.norm() > switch_strain)
             target = switch_to;
 
-          std::unique_ptr<RVEPointState<dim>> adopted;
-          const RVEPointState<dim>           *base = rec->committed.get();
+          const RVEPointState<dim> *base = rec->committed.get();
           if (target != rec->committed_slot)
             {
-              adopted = slots[target]->adopt(in.position[q], rec->committed->strain, rec->committed->stress);
-              base    = adopted.get();
+              // adopt once per committed state: the iterations of an increment re-evaluate from
+              // the same committed state, so they start from the same adopted one
+              if (!rec->adopted || rec->adopted_generation != g || rec->adopted_slot != target)
+                {
+                  rec->adopted = slots[target]->adopt(in.position[q], rec->committed->strain, rec->committed->stress);
+                  rec->adopted_generation = g;
+                  rec->adopted_slot       = target;
+                }
+              base = rec->adopted.get();
             }
           auto          trial = base->clone();
           RVEInput<dim> ri;
@@ -192,6 +198,8 @@ namespace fracas
       rec.committed_slot       = rec.trial_slot;
       rec.committed_generation = g;
       rec.trial_generation     = -1;
+      rec.adopted.reset(); // adopted from an older committed state
+      rec.adopted_generation = -1;
       if (rec.requested_slot == int(rec.committed_slot))
         rec.requested_slot = -1; // the switch has been committed
     }
@@ -251,6 +259,8 @@ namespace fracas
       r.committed_generation        = static_cast<long>(v[1]);
       r.trial.reset();
       r.trial_generation = -1;
+      r.adopted.reset();
+      r.adopted_generation = -1;
       r.committed        = slots[r.committed_slot]->create_state(dealii::Point<dim>());
       r.committed->restore(std::vector<double>(v.begin() + 2, v.end()));
     }

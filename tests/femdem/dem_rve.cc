@@ -188,6 +188,57 @@ BOOST_AUTO_TEST_CASE(dem_elastic_hands_a_point_to_its_dem_cell)
   BOOST_TEST(static_cast<const DemRVE<3> &>(mat.rve(1)).counters().adoptions == 1u);
 }
 
+BOOST_AUTO_TEST_CASE(a_pending_switch_adopts_once_per_committed_state)
+{
+  // A switch requested between increments is carried out in the next increment, which a
+  // quasi-Newton solver evaluates several times from the same committed state. The point must be
+  // adopted by its DEM cell once (one adoption per switch), every iteration must start from that
+  // adopted cell (the same trial for the same input, bit for bit), and a later increment must not
+  // adopt again.
+  auto el = std::make_unique<DemElasticRVE<3>>();
+  el->set_settings(small_cell());
+  auto dm = std::make_unique<DemRVE<3>>();
+  dm->set_settings(small_cell());
+  std::vector<std::unique_ptr<rve::RVE<3>>> rves;
+  rves.push_back(std::move(el));
+  rves.push_back(std::move(dm));
+  rve::RveDriven<3> mat;
+  mat.set_rves(std::move(rves), 0);
+  mat.initialize(MaterialContext());
+  const auto         &dem = static_cast<const DemRVE<3> &>(mat.rve(1));
+  std::vector<double> committed(mat.n_state_variables()), state(committed.size());
+  mat.initialize_state(dealii::ArrayView<double>(committed.data(), committed.size()));
+  MaterialInputs<3>             in(1);
+  MaterialOutputs<3>            out(1);
+  dealii::SymmetricTensor<2, 3> eps;
+  auto                          evaluate = [&](const double de) {
+    in.strain_increment[0]       = dealii::SymmetricTensor<2, 3>();
+    in.strain_increment[0][1][1] = de;
+    in.strain[0]                 = eps + in.strain_increment[0];
+    in.committed[0]              = dealii::ArrayView<const double>(committed.data(), committed.size());
+    in.state[0]                  = dealii::ArrayView<double>(state.data(), state.size());
+    mat.evaluate(in, out);
+    return out.stress[0];
+  };
+  evaluate(-1e-4); // elastic
+  committed = state;
+  eps[1][1] = -1e-4;
+  mat.request_switch(0, 1);
+  // three "iterations" of the next increment, the first and the last with the same input
+  const auto s1 = evaluate(-5e-5);
+  evaluate(-8e-5);
+  const auto s3 = evaluate(-5e-5);
+  BOOST_TEST(dem.counters().adoptions == 1u);
+  BOOST_TEST(same(s1, s3));
+  BOOST_TEST(mat.slot_of(0) == 1u);
+  committed = state;
+  eps[1][1] -= 5e-5;
+  evaluate(-5e-5);
+  evaluate(-6e-5);
+  BOOST_TEST(dem.counters().adoptions == 1u);
+  BOOST_TEST(dem.counters().updates == 5u); // every evaluation after the request ran the DEM cell
+}
+
 BOOST_AUTO_TEST_CASE(imperfect_cell_is_looser_and_reequilibrated)
 {
   auto        full = make_dem(small_cell());

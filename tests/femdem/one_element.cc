@@ -5,6 +5,7 @@
 #define BOOST_TEST_MODULE femdem_one_element
 #include <boost/test/unit_test.hpp>
 
+#include <fracas/dem/laboratory_scene.h>
 #include <fracas/femdem/quasi_static_box.h>
 #include <fracas/rve/rve_driven.h>
 
@@ -12,6 +13,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iterator>
 
 using namespace fracas;
@@ -32,11 +34,14 @@ namespace
     mat->initialize(MaterialContext());
     return mat;
   }
-  void biaxial(QB &box)
+  void biaxial(QB &box, const bool flat = false)
   {
     std::vector<QB::Displacement> d = {{QB::y_min, 1, 0., {{0., -1., 0.}}}, {QB::y_max, 1, 0., {{0., -1., 0.}}},
                                        {QB::x_min, 0}, {QB::z_min, 2}, {QB::z_max, 2}};
-    box.set_boundary_conditions(d, {{QB::x_max, 416e3}});
+    std::vector<QB::Tie> ties;
+    if (flat)
+      ties.push_back({QB::x_max, 0});
+    box.set_boundary_conditions(d, {{QB::x_max, 416e3}}, ties);
     box.set_tolerance(5e-3, 416e3);
   }
   std::string read(const std::string &f)
@@ -164,4 +169,89 @@ BOOST_AUTO_TEST_CASE(restart_from_hdf5_point_states_is_bit_identical)
   }
   std::filesystem::remove_all(full_dir);
   std::filesystem::remove_all(half_dir);
+}
+
+BOOST_AUTO_TEST_CASE(flat_lateral_face_keeps_the_element_unsheared)
+{
+  // Lateral face = flat: the four nodes of x = Lx share one x displacement, so the element is not
+  // sheared (eps_xy = eps_xz = 0 exactly, as the periodic cell of the laboratory test) and the
+  // face is still in equilibrium with the pressure; with the face free the element does shear.
+  for (const bool flat : {true, false})
+    {
+      auto mat = dem_material();
+      QB   box(*mat, {0.01, 0.01, 0.01}, {1, 1, 1});
+      biaxial(box, flat);
+      for (int k = 1; k <= 3; ++k)
+        BOOST_TEST(box.increment(k * de));
+      const auto &e = box.strain(0);
+      BOOST_TEST_MESSAGE("flat " << flat << " eps_xx " << e[0][0] << " eps_xy " << e[0][1] << " eps_xz " << e[0][2]);
+      if (flat)
+        {
+          BOOST_TEST(e[0][1] == 0.);
+          BOOST_TEST(e[0][2] == 0.);
+        }
+      else
+        BOOST_TEST(std::abs(e[0][1]) > 1e-7);
+      BOOST_TEST(e[0][0] > 1e-5); // it expands laterally
+      BOOST_TEST(box.stress(0)[0][0] == -416e3, boost::test_tools::tolerance(0.01));
+      BOOST_TEST(std::abs(box.reaction(QB::x_max, 0)) <= 5e-3 * 416e3 * 1e-4); // the face's net residual
+    }
+}
+
+BOOST_AUTO_TEST_CASE(laboratory_strain_path_replays_the_element)
+{
+  // The `dem laboratory` scene with Test = strain path, fed the element's strain history and
+  // started from the same cell, is the same computation as the element's point: the same stress,
+  // bit for bit, increment by increment (increments of 2e-4 stay below the RVE's 5e-4 split).
+  const double d    = 2e-4;
+  auto         mat  = dem_material();
+  QB           box(*mat, {0.01, 0.01, 0.01}, {1, 1, 1});
+  biaxial(box);
+  const std::string dir = "femdem_replay";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  static_cast<const DemRVE<3> &>(mat->rve(0)).data().cell.save(dir + "/cell.state");
+  std::ofstream path(dir + "/path.csv");
+  path << std::setprecision(17) << "eps_xx,eps_yy,eps_zz,eps_xy,eps_yz,eps_xz\n";
+  std::vector<dealii::SymmetricTensor<2, 3>> sig;
+  for (int k = 1; k <= 4; ++k)
+    {
+      box.increment(k * d);
+      const auto &e = box.strain(0);
+      path << e[0][0] << ',' << e[1][1] << ',' << e[2][2] << ',' << e[0][1] << ',' << e[1][2] << ',' << e[0][2] << '\n';
+      sig.push_back(box.stress(0));
+    }
+  path.close();
+  BOOST_TEST(std::abs(box.strain(0)[0][1]) > 0.); // a full strain path, shear included
+  const auto               s = small_cell();
+  dealii::ParameterHandler prm;
+  fracas::dem::LaboratoryScene::declare_parameters(prm);
+  std::ostringstream in;
+  in << "set Test = strain path\nset Strain path file = " << dir << "/path.csv\nset Initial state = " << dir
+     << "/cell.state\nset Unbalanced force tolerance = " << s.relax.unbalanced_force_tolerance
+     << "\nset Maximum relaxation steps = " << s.relax.max_steps << "\nset Apply steps = " << s.apply_steps << '\n';
+  prm.parse_input_from_string(in.str());
+  fracas::dem::LaboratoryScene lab;
+  lab.parse_parameters(prm);
+  fracas::RunContext ctx;
+  ctx.comm             = MPI_COMM_SELF;
+  ctx.output_directory = dir;
+  lab.run(ctx);
+  std::ifstream csv(dir + "/dem_strain_path.csv");
+  std::string   line;
+  std::getline(csv, line); // header
+  std::getline(csv, line); // the initial state
+  for (int k = 0; k < 4; ++k)
+    {
+      BOOST_REQUIRE(std::getline(csv, line));
+      std::vector<double> v;
+      std::stringstream   ss(line);
+      for (std::string c; std::getline(ss, c, ',');)
+        v.push_back(std::stod(c));
+      // columns 10.. are sigma_xx, sigma_yy, sigma_zz, sigma_xy (10 significant digits)
+      BOOST_TEST(v.at(10) == sig[k][0][0], boost::test_tools::tolerance(1e-9));
+      BOOST_TEST(v.at(11) == sig[k][1][1], boost::test_tools::tolerance(1e-9));
+      BOOST_TEST(v.at(13) == sig[k][0][1], boost::test_tools::tolerance(1e-6));
+    }
+  std::filesystem::remove_all(dir);
 }

@@ -19,6 +19,7 @@ namespace fracas::dem
 
   private:
     std::string   test, initial_state, save_state;
+    std::string   strain_path_file; // Test = strain path
     unsigned int  n_grains = 400, threads = 1;
     double        d_min = 0.43e-3, d_max = 1.18e-3, solid_fraction = 0.3, compaction_strain_per_step = 1e-5;
     SizeDistribution distribution = SizeDistribution::uniform_diameter;

@@ -26,6 +26,7 @@ namespace fracas::femdem
     double       hourglass = 0.05, tolerance = 5e-3, coarse_damping = 0.;
     unsigned int max_iterations = 40, stop_after = 0;
     std::string  checkpoint_file, restart_file;
+    bool         flat_lateral_face = false; // biaxial: the pressure face kept plane and unsheared
     std::string  criterion = "none";
     double       threshold = 1e300, neighbour_radius = 0.;
     unsigned int target_slot = 2;

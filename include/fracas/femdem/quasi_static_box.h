@@ -56,9 +56,19 @@ namespace fracas::femdem
       double p;
     };
 
+    /** All the free dofs of `component` on `face` move together (one unknown): a flat, rigid
+        face in that direction, e.g. the lateral face of a biaxial element kept plane and
+        unsheared like the periodic DEM cell's side (eps_xy = eps_xz = 0, seed Fig. 2.5). */
+    struct Tie
+    {
+      Face         face;
+      unsigned int component;
+    };
+
     QuasiStaticBox(Material<3> &material, const std::array<double, 3> &lengths, const std::array<unsigned, 3> &cells,
                    double hourglass_coefficient = 0.05);
-    void set_boundary_conditions(const std::vector<Displacement> &d, const std::vector<Pressure> &p);
+    void set_boundary_conditions(const std::vector<Displacement> &d, const std::vector<Pressure> &p,
+                                 const std::vector<Tie> &ties = {});
 
     /** Force tolerance: |residual|_inf <= tol * sigma_ref * (face area of one element). */
     void set_tolerance(double tol, double sigma_ref, unsigned int max_iterations = 40);
@@ -105,7 +115,7 @@ namespace fracas::femdem
     std::vector<Displacement>            disp;
     std::vector<Pressure>                pres;
     std::vector<int>                     prescribed; // index into disp, or -1
-    std::vector<unsigned int>            free_dofs;
+    std::vector<std::vector<unsigned>>   unknowns; // the free dofs of each unknown (one, or a tied group)
     Eigen::VectorXd                      u, u_c, f_ext;
     Eigen::MatrixXd                      Jinv; // quasi-Newton inverse on the free dofs
     Eigen::MatrixXd                      K0inv; // its start, K_0^-1 (restored when the iteration diverges)

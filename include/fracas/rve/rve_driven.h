@@ -67,6 +67,11 @@ namespace fracas
         long                                committed_generation = 0, trial_generation = -1;
         std::unique_ptr<RVEPointState<dim>> committed, trial;
         int                                 requested_slot = -1;
+        // a pending switch: the target's state adopted from the committed state of generation
+        // adopted_generation, reused by every re-evaluation (Newton iteration) of that generation
+        std::unique_ptr<RVEPointState<dim>> adopted;
+        long                                adopted_generation = -1;
+        unsigned int                        adopted_slot       = 0;
       };
       std::vector<std::unique_ptr<RVE<dim>>> slots;
       unsigned int                           initial_slot  = 0;
