@@ -1,46 +1,80 @@
 #!/usr/bin/env python3
-"""Adaptive fidelity table and plot (scripts/fem_dem_adaptive.sh): footing stress against settlement
-for all DEM, adaptive and all elastic; response_rel_diff = max over increments of
-|p_mode - p_all_dem| / max |p_all_dem - p0| (p0 the initial footing stress, so the measure is relative
-to the load carried beyond the initial state). wall_s: the loading phase (the packing and the stiffness
-probes, the same in every mode, are excluded and reported separately)."""
+"""Adaptive fidelity table and plot (scripts/fem_dem_adaptive.sh): footing stress against settlement for
+all DEM, all elastic and the adaptive runs (one per switching threshold and elastic-phase probe) listed
+in OUT/modes. response_rel_diff = max over increments of |p_mode - p_all_dem| / max |p_all_dem - p0| (p0
+the initial footing stress, so the measure is relative to the load carried beyond the initial state).
+wall_s: the loading phase (the packing and the stiffness probes are excluded and reported separately).
+cost ratios: all DEM / this mode, in wall time and in DEM steps (adoptions included)."""
 import csv, json, sys
 import numpy as np
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-out, res = sys.argv[1], sys.argv[2]
-modes = ["all_dem", "adaptive", "all_elastic"]
-data = {}
-for m in modes:
-    with open(f"{out}/{m}/history.csv") as fh:
-        r = list(csv.DictReader(fh))
-    s = json.load(open(f"{out}/{m}/summary.json"))
-    data[m] = dict(e=np.array([float(x["strain"]) for x in r]), p=np.array([float(x["response"]) for x in r]),
-                   share=np.array([float(x["dem_share"]) for x in r]), npts=int(r[-1]["dem_points"]),
-                   wall=s["timers"]["wall_seconds"] - s["timers"]["preparation_seconds"],
-                   prep=s["timers"]["preparation_seconds"], steps=s["metrics"]["dem_steps"])
-ref = data["all_dem"]
-p0 = -416e3
-scale = np.max(np.abs(ref["p"] - p0))
-with open(f"{res}/adaptive_fidelity.csv", "w") as fh:
-    fh.write("case,mode,dem_points_final,wall_s,response_rel_diff\n")
-    for m in modes:
-        d = data[m]
-        rel = np.max(np.abs(d["p"] - ref["p"])) / scale
-        d["rel"] = rel
-        fh.write(f"footing 4x2x1,{m},{d['npts']},{d['wall']:.2f},{rel:.5f}\n")
-        print(f"{m}: DEM points final {d['npts']}/8, loading wall {d['wall']:.1f} s (prep {d['prep']:.1f} s), "
-              f"DEM steps {d['steps']}, response rel diff {rel:.4f}, cost ratio all_dem/this "
-              f"{ref['wall']/d['wall']:.2f}, DEM-step ratio {ref['steps']/max(d['steps'],1):.2f}")
-fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
-for m, st in zip(modes, ["k-", "r--", "b:"]):
-    d = data[m]
-    ax[0].plot(d["e"] * 100, -d["p"] / 1e3, st, label=m)
-    ax[1].plot(d["e"] * 100, d["share"], st, label=m)
-ax[0].set_xlabel("footing settlement / height (%)"); ax[0].set_ylabel("mean footing pressure (kPa)")
-ax[1].set_xlabel("footing settlement / height (%)"); ax[1].set_ylabel("share of DEM points")
-for a in ax:
-    a.grid(alpha=0.3); a.legend()
-fig.tight_layout(); fig.savefig(f"{res}/adaptive_fidelity.png", dpi=120)
+res, case_dirs = sys.argv[1], sys.argv[2:]
+
+
+def load_case(out):
+    runs = [l.split() for l in open(f"{out}/modes") if l.strip()]
+    data = {}
+    for name, mode, thr, probe in runs:
+        with open(f"{out}/{name}/history.csv") as fh:
+            r = list(csv.DictReader(fh))
+        s = json.load(open(f"{out}/{name}/summary.json"))
+        m = s["metrics"]
+        data[name] = dict(mode=mode, thr=float(thr), probe=float(probe),
+                          e=np.array([float(x["strain"]) for x in r]), p=np.array([float(x["response"]) for x in r]),
+                          share=np.array([float(x["dem_share"]) for x in r]), npts=int(r[-1]["dem_points"]),
+                          n=int(m["elements"]), wall=s["timers"]["wall_seconds"] - s["timers"]["preparation_seconds"],
+                          prep=s["timers"]["preparation_seconds"], steps=m["dem_steps"], adoptions=m["dem_adoptions"],
+                          qn=m["quasi_newton_iterations"], unconv=m["increments_not_converged"])
+    prm = open(f"{out}/all_dem/run.prm").read()
+    cells = [l.split("=")[1].strip() for l in prm.splitlines() if l.strip().startswith("set Cells")][-1]
+    return "footing " + "x".join(c.strip() for c in cells.split(",")), data
+
+
+fig, axes = plt.subplots(len(case_dirs), 3, figsize=(16, 4.4 * len(case_dirs)), squeeze=False)
+fh = open(f"{res}/adaptive_fidelity.csv", "w")
+fh.write("case,mode,dem_points_final,wall_s,response_rel_diff,threshold,probe_strain,dem_steps,adoptions,"
+         "quasi_newton_iterations,increments_not_converged,cost_ratio_wall,cost_ratio_dem_steps\n")
+for out, ax in zip(case_dirs, axes):
+    case, data = load_case(out)
+    print(case)
+    ref = data["all_dem"]
+    p0 = -416e3
+    scale = np.max(np.abs(ref["p"] - p0))
+    if True:
+        for name, d in data.items():
+            rel = np.max(np.abs(d["p"] - ref["p"])) / scale
+            d["rel"] = rel
+            rw = ref["wall"] / d["wall"] if d["wall"] > 0 else float("inf")
+            rs = ref["steps"] / d["steps"] if d["steps"] > 0 else float("inf")
+            thr = "" if d["mode"] in ("all_dem", "all_elastic") else f"{d['thr']:g}"
+            fh.write(f"{case},{name},{d['npts']},{d['wall']:.2f},{rel:.5f},{thr},{d['probe']:g},{d['steps']},"
+                     f"{d['adoptions']},{d['qn']},{d['unconv']},{rw:.2f},{rs:.2f}\n")
+            print(f"{name}: DEM points final {d['npts']}/{d['n']} (adoptions {d['adoptions']}), loading wall "
+                  f"{d['wall']:.1f} s (prep {d['prep']:.1f} s), DEM steps {d['steps']}, quasi-Newton iterations {d['qn']} "
+                  f"(increments not converged {d['unconv']}), response rel diff {rel:.4f}, cost ratio all_dem/this: wall "
+                  f"{rw:.2f}, DEM steps {rs:.2f}")
+    styles = ["k-", "b:", "r--", "m--", "g--", "r-.", "m-.", "g-.", "c--", "c-."]
+    for (name, d), st in zip(data.items(), styles):
+        ax[0].plot(d["e"] * 100, -d["p"] / 1e3, st, label=name)
+        ax[1].plot(d["e"] * 100, d["share"], st, label=name)
+    for name, d in data.items():
+        if d["mode"].startswith("adaptive"):
+            c = "r" if d["mode"] == "adaptive" else "m"
+            ax[2].plot(ref["steps"] / max(d["steps"], 1), d["rel"] * 100, c + "o")
+            ax[2].annotate(f"{d['thr']:g}", (ref["steps"] / max(d["steps"], 1), d["rel"] * 100), fontsize=8)
+    ax[2].plot([], [], "ro", label="adaptive, tangent probe 2e-5")
+    ax[2].plot([], [], "mo", label="adaptive, secant probe at the threshold")
+    ax[2].axhline(2, color="gray", ls=":"); ax[2].axvline(5, color="gray", ls=":")
+    ax[0].set_xlabel("footing settlement / height (%)"); ax[0].set_ylabel("mean footing pressure (kPa)")
+    ax[1].set_xlabel("footing settlement / height (%)"); ax[1].set_ylabel("share of DEM points")
+    ax[2].set_xlabel("cost ratio all DEM / adaptive (DEM steps)"); ax[2].set_ylabel("response rel diff (%)")
+    ax[2].set_title("labels: switching threshold")
+    for a in ax:
+        a.grid(alpha=0.3); a.legend(fontsize=7)
+    ax[0].set_title(case)
+fh.close()
+fig.tight_layout()
+fig.savefig(f"{res}/adaptive_fidelity.png", dpi=120)

@@ -2,14 +2,16 @@
 # Example (a), biaxial: which of the two differences between the one-element FEM x DEM test and the
 # pure-DEM laboratory test makes their pre-peak curves differ (results/fem_dem.md, "Isolating the
 # difference")? All runs start from the 400-grain packing of scripts/fem_dem_one_element.sh
-# (out-fem-dem/packing.state; made there) and go to EPS (default 2 % axial strain):
+# (out-fem-dem/packing.state; made there); with increments of 5e-4 to EPS (default 2 % axial strain):
 #   lab          the laboratory biaxial (axial increment over 20 steps, lateral servo, eps_xy = 0)
 #   lab_replay   the laboratory cell driven, fully strain controlled, along lab's own converged
 #                strain path (axial and lateral increments together, proportionally): difference (i)
 #   fe_free      the element as in results/fem_dem.md (lateral face free in shear, sigma_xy -> 0)
 #   fe_flat      the element with a flat lateral face (eps_xy = eps_xz = 0): difference (ii)
 #   fe_replay    the laboratory cell driven along fe_free's strain path (must reproduce fe_free)
-#   lab_fine, fe_flat_fine: increments of 1e-4 instead of 5e-4 on both sides
+#   lab_fine, fe_flat_fine: increments of 1e-4 instead of 5e-4 on both sides, to EPS
+#   lab_5e-5, fe_flat_5e-5, lab_2e-5, fe_flat_2e-5: increments of 5e-5 and 2e-5, to 1.2 %
+# (the 1e-5 pair is the main comparison of scripts/fem_dem_one_element.sh)
 # then scripts/fem_dem_paths_table.py prints the comparison and writes
 # results/fem_dem_one_element_paths.csv. Run from the repository root after building.
 set -euo pipefail
@@ -31,6 +33,7 @@ variant() {
     echo "subsection Scene"
     echo "  subsection $sub"
     echo "    set Final strain = $EPS"
+    echo "    set Strain increment = 5e-4"
     for kv in "$@"; do echo "    set $kv"; done
     echo "  end"
     echo "end"
@@ -75,5 +78,12 @@ if [ -z "${SKIP_FINE:-}" ]; then
   run $LAB lab_fine
   variant prm/fem_dem_one_element_biaxial.prm "Fem dem" fe_flat_fine "Lateral face = flat" "Strain increment = 1e-4"
   run $FD fe_flat_fine
+  for inc in 5e-5 2e-5; do
+    EPS=0.012 variant prm/fem_dem_lab_biaxial.prm "Dem laboratory" lab_$inc "Strain increment = $inc"
+    run $LAB lab_$inc
+    EPS=0.012 variant prm/fem_dem_one_element_biaxial.prm "Fem dem" fe_flat_$inc "Lateral face = flat" \
+      "Strain increment = $inc"
+    run $FD fe_flat_$inc
+  done
 fi
 /usr/bin/python3 scripts/fem_dem_paths_table.py $O results

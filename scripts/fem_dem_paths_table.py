@@ -1,6 +1,9 @@
 #!/usr/bin/env python3
 """Example (a), biaxial: compare the runs of scripts/fem_dem_one_element_paths.sh against the laboratory
 test `lab` (and against each other), at matched axial strain (the same increment count x size).
+Also the increment-size study: q at fixed axial strains for the laboratory and the flat-face element at
+increments 5e-4 ... 2e-5 (and 1e-5: the main runs of scripts/fem_dem_one_element.sh, OUT/../lab_biaxial
+and OUT/../fe_biaxial, if present), written to results/fem_dem_one_element_increments.csv.
 
 q = sigma_xx - sigma_yy (compression negative, so q > 0). Writes results/fem_dem_one_element_paths.csv
 (run,reference,increments,axial_strain_end,pre_peak_max,pre_peak_mean,post_peak_max,post_peak_mean,
@@ -12,7 +15,7 @@ out, res = sys.argv[1], sys.argv[2]
 
 
 def load(name):
-    d = f"{out}/{name}"
+    d = name if "/" in name else f"{out}/{name}"
     if not os.path.isdir(d):
         return None
     for f, kind in [("dem_biaxial.csv", "lab"), ("dem_strain_path.csv", "lab"), ("history.csv", "fe")]:
@@ -76,4 +79,25 @@ for n, r in runs.items():
               + " ".join(f"{v/1e3:.0f}" for v in r["q"][:6]) + f"; eps_xx end {r['ex'][-1]:.5f}, |sigma_xy| max "
               f"{np.abs(r['sxy']).max()/1e3:.1f} kPa, |eps_xy| max {np.abs(r['exy']).max():.2e}")
 with open(f"{res}/fem_dem_one_element_paths.csv", "w") as fh:
+    fh.write("\n".join(lines) + "\n")
+
+# ---- increment-size study
+pts = [0.0005, 0.001, 0.0015, 0.002, 0.003, 0.004, 0.006, 0.008, 0.010, 0.012]
+study = [("laboratory", "5e-4", "lab"), ("laboratory", "1e-4", "lab_fine"), ("laboratory", "5e-5", "lab_5e-5"),
+         ("laboratory", "2e-5", "lab_2e-5"), ("laboratory", "1e-5", f"{out}/../lab_biaxial"),
+         ("element, flat face", "5e-4", "fe_flat"), ("element, flat face", "1e-4", "fe_flat_fine"),
+         ("element, flat face", "5e-5", "fe_flat_5e-5"), ("element, flat face", "2e-5", "fe_flat_2e-5"),
+         ("element, flat face", "1e-5", f"{out}/../fe_biaxial")]
+lines = ["run,increment," + ",".join(f"q_kPa_at_{p*100:g}pc" for p in pts)]
+for who, inc, name in study:
+    r = load(name)
+    if r is None:
+        continue
+    v = []
+    for p in pts:
+        j = int(np.argmin(np.abs(r["ea"] - p)))
+        v.append(f"{r['q'][j]/1e3:.1f}" if abs(r["ea"][j] - p) < 1e-6 else "")
+    lines.append(f"{who},{inc}," + ",".join(v))
+print("\n".join(lines))
+with open(f"{res}/fem_dem_one_element_increments.csv", "w") as fh:
     fh.write("\n".join(lines) + "\n")
