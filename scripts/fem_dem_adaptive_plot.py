@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Adaptive fidelity table and plot (scripts/fem_dem_adaptive.sh): footing stress against settlement for
 all DEM, all elastic and the adaptive runs (one per switching threshold and elastic-phase probe) listed
-in OUT/modes. response_rel_diff = max over increments of |p_mode - p_all_dem| / max |p_all_dem - p0| (p0
+in OUT/modes (one OUT per case). response_rel_diff = max over increments of |p_mode - p_all_dem| /
+max |p_all_dem - p0| (response_rel_diff_final: the same at the final settlement only) (p0
 the initial footing stress, so the measure is relative to the load carried beyond the initial state).
 wall_s: the loading phase (the packing and the stiffness probes are excluded and reported separately).
 cost ratios: all DEM / this mode, in wall time and in DEM steps (adoptions included)."""
@@ -27,6 +28,7 @@ def load_case(out):
                           share=np.array([float(x["dem_share"]) for x in r]), npts=int(r[-1]["dem_points"]),
                           n=int(m["elements"]), wall=s["timers"]["wall_seconds"] - s["timers"]["preparation_seconds"],
                           prep=s["timers"]["preparation_seconds"], steps=m["dem_steps"], adoptions=m["dem_adoptions"],
+                          adoption_steps=m.get("dem_adoption_steps", -1),
                           qn=m["quasi_newton_iterations"], unconv=m["increments_not_converged"])
     prm = open(f"{out}/all_dem/run.prm").read()
     cells = [l.split("=")[1].strip() for l in prm.splitlines() if l.strip().startswith("set Cells")][-1]
@@ -36,7 +38,8 @@ def load_case(out):
 fig, axes = plt.subplots(len(case_dirs), 3, figsize=(16, 4.4 * len(case_dirs)), squeeze=False)
 fh = open(f"{res}/adaptive_fidelity.csv", "w")
 fh.write("case,mode,dem_points_final,wall_s,response_rel_diff,threshold,probe_strain,dem_steps,adoptions,"
-         "quasi_newton_iterations,increments_not_converged,cost_ratio_wall,cost_ratio_dem_steps\n")
+         "adoption_steps,quasi_newton_iterations,increments_not_converged,cost_ratio_wall,cost_ratio_dem_steps,"
+         "response_rel_diff_final\n")
 for out, ax in zip(case_dirs, axes):
     case, data = load_case(out)
     print(case)
@@ -46,15 +49,17 @@ for out, ax in zip(case_dirs, axes):
     if True:
         for name, d in data.items():
             rel = np.max(np.abs(d["p"] - ref["p"])) / scale
+            rel_end = abs(d["p"][-1] - ref["p"][-1]) / scale  # at the final settlement only
             d["rel"] = rel
             rw = ref["wall"] / d["wall"] if d["wall"] > 0 else float("inf")
             rs = ref["steps"] / d["steps"] if d["steps"] > 0 else float("inf")
             thr = "" if d["mode"] in ("all_dem", "all_elastic") else f"{d['thr']:g}"
             fh.write(f"{case},{name},{d['npts']},{d['wall']:.2f},{rel:.5f},{thr},{d['probe']:g},{d['steps']},"
-                     f"{d['adoptions']},{d['qn']},{d['unconv']},{rw:.2f},{rs:.2f}\n")
-            print(f"{name}: DEM points final {d['npts']}/{d['n']} (adoptions {d['adoptions']}), loading wall "
+                     f"{d['adoptions']},{d['adoption_steps']},{d['qn']},{d['unconv']},{rw:.2f},{rs:.2f},{rel_end:.5f}\n")
+            print(f"{name}: DEM points final {d['npts']}/{d['n']} (adoptions {d['adoptions']}, their steps "
+                  f"{d['adoption_steps']}), loading wall "
                   f"{d['wall']:.1f} s (prep {d['prep']:.1f} s), DEM steps {d['steps']}, quasi-Newton iterations {d['qn']} "
-                  f"(increments not converged {d['unconv']}), response rel diff {rel:.4f}, cost ratio all_dem/this: wall "
+                  f"(increments not converged {d['unconv']}), response rel diff {rel:.4f} (at the end {rel_end:.4f}), cost ratio all_dem/this: wall "
                   f"{rw:.2f}, DEM steps {rs:.2f}")
     styles = ["k-", "b:", "r--", "m--", "g--", "r-.", "m-.", "g-.", "c--", "c-."]
     for (name, d), st in zip(data.items(), styles):

@@ -281,10 +281,12 @@ namespace fracas::femdem
         m.set("test", test).set("elements", box.n_points()).set("increments", box.n_increments());
         m.set("increments_not_converged", not_converged).set("quasi_newton_iterations", box.total_iterations());
         m.set("dem_steps", dem_steps());
-        unsigned long updates = 0, unconv = 0, adoptions = 0;
+        unsigned long updates = 0, unconv = 0, adoptions = 0, adoption_steps = 0;
         for (auto *x : dems)
-          updates += x->counters().updates, unconv += x->counters().unconverged, adoptions += x->counters().adoptions;
+          updates += x->counters().updates, unconv += x->counters().unconverged, adoptions += x->counters().adoptions,
+            adoption_steps += x->counters().adoption_steps;
         m.set("dem_updates", updates).set("dem_relaxations_not_converged", unconv).set("dem_adoptions", adoptions);
+        m.set("dem_adoption_steps", adoption_steps); // part of dem_steps: bringing switched cells to their state
         const DemCellData *cd = !dems.empty() ? &dems.front()->data() : elastic ? &elastic->data() : nullptr;
         if (cd)
           {
