@@ -97,6 +97,14 @@ namespace fracas
                       "'right: x = 1e-4'.");
     prm.declare_entry("Traction", "", Anything(),
                       "Traction vector in Pa, ramped over 'Ramp time', e.g. 'top: 0, -1e6'.");
+    prm.declare_entry("Hinged plate", "", Anything(),
+                      "Rigid plates on a hinge (issue 5; quasi-static newton only, one MPI rank, "
+                      "2D): each connected piece of the boundary keeps the given displacement "
+                      "component affine along the other axis, u_y(x) = a + b (x - x_c), with the "
+                      "mean a prescribed (m, ramped like a prescribed displacement) and the "
+                      "rotation b free, so the plate carries no moment; 'pin x' fixes the other "
+                      "component at the node nearest the hinge x_c. E.g. 'load: y = -5e-4; "
+                      "support_left: y = 0, pin x; support_right: y = 0'.");
     prm.declare_entry("Ramp time", "0", dealii::Patterns::Double(0.),
                       "Duration of the linear ramp of prescribed velocities, displacements and "
                       "tractions (s). 0: applied at once.");
@@ -160,6 +168,33 @@ namespace fracas
                 "traction on '" + nr.first + "' needs " + std::to_string(dim) + " components");
         for (unsigned int k = 0; k < dim; ++k)
           bc.value[k] = to_double(v[k], p);
+        bcs.push_back(bc);
+      }
+    // Hinged plates (issue 5): 'name: y = value[, pin x]', one component per boundary.
+    for (const auto &e : split_string_list(prm.get("Hinged plate"), ';'))
+      {
+        const std::string p  = base + "Hinged plate";
+        const auto        nr = split_entry(e, p, names, true);
+        BoundaryCondition bc;
+        bc.type      = BoundaryCondition::Type::hinged;
+        bc.boundary  = nr.first;
+        bc.ramp_time = ramp;
+        unsigned int n_assigned = 0;
+        for (const auto &a : split_string_list(nr.second, ','))
+          if (a.rfind("pin", 0) == 0)
+            {
+              require(bc.pin_component < 0, p, "entry '" + e + "' pins more than one component");
+              bc.pin_component = int(component_index(a.substr(3), p, dim));
+            }
+          else
+            {
+              parse_assignments(a, bc, p, dim);
+              ++n_assigned;
+            }
+        require(n_assigned == 1, p,
+                "entry '" + e + "' needs exactly one 'component = mean displacement' (e.g. 'y = 0')");
+        require(bc.pin_component < 0 || !bc.components[bc.pin_component], p,
+                "entry '" + e + "' pins the component the plate prescribes");
         bcs.push_back(bc);
       }
     prm.leave_subsection();

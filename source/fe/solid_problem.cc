@@ -285,6 +285,8 @@ namespace fracas
                     continue;
                   if (cell->is_locally_owned())
                     ++face_count[b];
+                  if (bc.type == BoundaryCondition::Type::hinged) // setup_hinged_plates() below
+                    continue;
                   std::array<bool, 3> comps = bc.components;
                   if (bc.type == BoundaryCondition::Type::symmetry)
                     {
@@ -353,6 +355,7 @@ namespace fracas
                          "boundary '" + boundary_conditions[b].boundary +
                            "' has no faces in this mesh");
 
+    setup_hinged_plates(table, reaction_dofs); // issue 5; nothing without a Hinged plate
     kinematic.clear();
     for (const auto &c : table)
       if (c.kind != DofKind::free)
@@ -663,6 +666,11 @@ namespace fracas
                                                 VectorType &f, const double time,
                                                 const double time_step)
   {
+    if (!hinged_plates.empty()) // issue 5: the explicit paths do not apply the plate constraints
+      throw InputError("Boundary conditions/Hinged plate",
+                       "hinged plates are applied by the quasi-static newton integrator only (the "
+                       "explicit and dynamic-relaxation paths do not impose multi-point "
+                       "constraints); use Fixed / Prescribed displacement here");
     if (material->finite_strain()) // corotational kinematics (issue 6): see the end of this file
       return internal_force_finite_strain(u, u_old, f, time, time_step);
     if (nonlocal) // staggered nonlocal pre-pass: neighbours' converged values (eq. 4.45)

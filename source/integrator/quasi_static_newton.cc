@@ -5,6 +5,10 @@
 // value * ramp(t) when its Ramp time is set, else as value * t / End time (linear in the pseudo
 // time); a prescribed velocity as value * integral of its ramp (t is then a real time); fixed
 // and symmetry components stay zero; tractions are f_ext(t) as in the explicit integrator.
+// Hinged plates (Boundary conditions/Hinged plate) are linear multi-point constraints: the
+// slaves of a plate are set from its master and the ramped mean (as a prescribed displacement;
+// under opening control at the load factor), the increment obeys du_j = s_j du_m, and the
+// residual of the master collects the slaves' (the plate's moment).
 //
 // Step. From the converged state (u_n, the points' committed state): the staggered nonlocal
 // pre-pass runs once (neighbours' values of the last converged step, seed eq. 4.44); the
@@ -303,6 +307,8 @@ namespace fracas
     columns.insert(columns.end(), reaction_cols.begin(), reaction_cols.end());
     columns.insert(columns.end(), probe_cols.begin(), probe_cols.end());
     columns.push_back("eroded_cells");
+    const auto hinge_cols = P.hinged_plate_columns(); // rotation and moment per hinged plate
+    columns.insert(columns.end(), hinge_cols.begin(), hinge_cols.end());
     HistoryWriter history(output.directory + "/history.csv", columns, comm);
 
     // Residual r = f_ext - f_int with the constrained entries zeroed; returns |r| and the
@@ -317,7 +323,14 @@ namespace fracas
           rc += f_int.begin()[c.local] * f_int.begin()[c.local];
           rp[c.local] = 0.;
         }
-      rc        = Utilities::MPI::sum(rc, comm);
+      rc = Utilities::MPI::sum(rc, comm);
+      // Hinged plates: the plate forces are reactions too; the slaves' residual goes to the
+      // master (r_m + sum_j s_j r_j: the plate's moment), the slaves' entries are zeroed.
+      if (!P.hinged_plates.empty())
+        {
+          rc += P.hinged_plate_force_squares(f_int);
+          P.condense_hinged_plates(r);
+        }
       reference = std::max(std::sqrt(rc), f_ext.l2_norm());
       return r.l2_norm();
     };
@@ -338,6 +351,7 @@ namespace fracas
       double *xp = x.begin();
       for (const auto &c : constraints)
         xp[c.local] = c.kind == SolidProblem<dim>::DofKind::displacement ? c.value * lambda : 0.;
+      P.apply_hinged_plates(x, [&](const BoundaryCondition &) { return lambda; });
       x.compress(VectorOperation::insert);
     };
     const auto opening = [&](const VectorType &x) {
@@ -416,6 +430,8 @@ namespace fracas
       const auto pv = P.probe_values(u_conv, zero);
       row.insert(row.end(), pv.begin(), pv.end());
       row.push_back(double(P.n_eroded_cells()));
+      const auto hv = P.hinged_plate_values(u_conv, rf);
+      row.insert(row.end(), hv.begin(), hv.end());
       history.write(row);
     };
     const auto write_frame = [&](const double t) {
@@ -463,6 +479,10 @@ namespace fracas
             double *up = u.begin();
             for (const auto &c : constraints)
               up[c.local] = prescribed<dim>(c, P.boundary_conditions[c.bc], t_new, end_time);
+            // Hinged plates: slaves from the (predicted) master and the mean at t_new.
+            P.apply_hinged_plates(u, [&](const BoundaryCondition &bc) {
+              return bc.ramp_time > 0. ? bc.ramp(t_new) : t_new / end_time;
+            });
           }
         u.compress(VectorOperation::insert);
         u_old_g = u_conv;

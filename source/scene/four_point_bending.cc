@@ -11,6 +11,12 @@
 // Boundaries: left 0, right 1, bottom 2, top 3 (outside the patches), load 4 (both loading
 // plates), support_left 5, support_right 6. A typical .prm: support_left fixed in x and y,
 // support_right fixed in y, load prescribed y displacement (downwards): statically determinate.
+// Hinged plates instead (Boundary conditions/Hinged plate, quasi-static newton): 'load: y = -d;
+// support_left: y = 0, pin x; support_right: y = 0' makes each of the four patches a rigid plate
+// that rotates freely about its centre (the two loading plates are the two pieces load_1 and
+// load_2 of the boundary 'load'); on the coarse mesh a plate is one element wide, so its centre
+// is not a node and the load_point probe sits at a plate end: use the load factor (the plates'
+// prescribed mean) as the load-point displacement (scripts/four_point_bending.py --plates).
 // Probes: load_point (left loading point), midspan_bottom, opening_left / opening_right (bottom,
 // 5 mm outside the loading plates: the opening for Quasi-static newton/Control = opening).
 //

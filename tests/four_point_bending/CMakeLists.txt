@@ -8,3 +8,7 @@ fracas_add_script_test(regression_four_point_bending_implex ${CMAKE_CURRENT_SOUR
 # Indirect displacement control (Quasi-static newton/Control = opening): the brittle beam's
 # snap-back is followed (the plate displacement falls after the peak); refusals.
 fracas_add_script_test(regression_four_point_bending_opening ${CMAKE_CURRENT_SOURCE_DIR}/opening.py "regression;fast")
+# Hinged rigid plates (Boundary conditions/Hinged plate): no moment on any plate, the reactions
+# balance, the elastic stiffness converges with the mesh far better than with bonded rigid
+# plates; the explicit integrator, two ranks and a conflicting boundary are refused.
+fracas_add_script_test(regression_four_point_bending_hinged ${CMAKE_CURRENT_SOURCE_DIR}/hinged.py "regression;fast")

@@ -186,6 +186,34 @@ namespace fracas
                                   VectorType &f, dealii::TrilinosWrappers::SparseMatrix *K,
                                   double time, double time_step, double eroded_stiffness);
     dealii::AffineConstraints<double> implicit_constraints;
+
+    // ---- hinged plates (issue 5; Boundary conditions/Hinged plate) --------------------------
+    // Defined in source/fe/tangent_assembly.cc. One entry per connected piece of a hinged
+    // boundary; the indices are into the owned range (one MPI rank only, checked in setup()).
+    struct HingedPlate
+    {
+      std::string  name;      // boundary name, with _1, _2, ... when it has several pieces
+      int          bc = -1;   // index into boundary_conditions (value, ramp)
+      unsigned int component = 1, axis = 0;
+      double       x_c = 0.;  // hinge position along axis
+      unsigned int master = 0; // local index of the master dof
+      double       x_master = 0.;
+      std::vector<std::pair<unsigned int, double>> slaves; // (local index, s_j)
+      std::vector<std::pair<unsigned int, double>> nodes;  // every plate dof, (local, x_j - x_c)
+    };
+    std::vector<HingedPlate> hinged_plates;
+    /** Sets the slave dofs of every plate from its master: u_j = s_j u_m + (1 - s_j) a with
+        a = value * factor(bc) (owned entries; the caller compresses). */
+    void apply_hinged_plates(VectorType &u,
+                             const std::function<double(const BoundaryCondition &)> &factor) const;
+    /** r_m += sum_j s_j r_j, r_j = 0 (the residual of the free dofs under the constraints). */
+    void condense_hinged_plates(VectorType &r) const;
+    /** Sum of f_j^2 over all plate dofs (the reaction part of a force scale; collective). */
+    double hinged_plate_force_squares(const VectorType &f) const;
+    /** hinge_<name>_rotation, hinge_<name>_moment per plate. */
+    std::vector<std::string> hinged_plate_columns() const;
+    /** Rotation b of each plate from u and moment sum_j r_j (x_j - x_c) of the force r. */
+    std::vector<double> hinged_plate_values(const VectorType &u, const VectorType &r) const;
     // ---- end implicit (issue 5) -----------------------------------------------------------
 
     unsigned int n_cells_global() const { return triangulation.n_global_active_cells(); }
@@ -271,6 +299,10 @@ namespace fracas
     // ---- end finite strain (issue 6)
     void setup_cells();
     void setup_constraints();
+    /** Hinged plates: the pieces, masters and slaves of every 'hinged' boundary condition;
+        marks their dofs for the reactions and the pin in table (setup_constraints). */
+    void setup_hinged_plates(std::vector<Constraint> &table,
+                             std::map<std::string, std::map<unsigned int, unsigned int>> &reaction_dofs);
     void setup_traction();
     void setup_probes(const MeshScene<dim> &scene);
     void compute_mass_and_time_step();
