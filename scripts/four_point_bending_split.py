@@ -12,6 +12,10 @@ between the probes opening_left / opening_right reaches 0.2 mm (history.csv) for
 of the cells at midspan with damage > 0.1).
 
     /usr/bin/python3 scripts/four_point_bending_split.py --out output/fpb_quarter [--csv results/four_point_bending_split.csv]
+        [--crack-halfwidth-mm 2.5]
+
+--crack-halfwidth-mm widens the crack columns beyond plate/2 (session 5, hinged plates: the
+cracks form up to 5 mm inside the loading plates' edges, so 6 mm is used there).
 """
 import argparse
 import csv
@@ -25,13 +29,13 @@ X_SUP = (5.0, 105.0)
 PLATE = 2.5  # mm
 
 
-def split(path):
+def split(path, crack_halfwidth=2.5):
     d = np.loadtxt(path, delimiter=",", skiprows=1)
     x, y, w, D = d[:, 0] * 1e3, d[:, 1] * 1e3, d[:, 2], d[:, 3] * B
     hx = np.min(np.diff(np.unique(np.round(x, 5))))
     crack = np.zeros(len(x), bool)
     for c in X_LOAD:
-        crack |= np.abs(x - c) < 0.5 * PLATE + 2.5
+        crack |= np.abs(x - c) < 0.5 * PLATE + crack_halfwidth
     bearing = np.zeros(len(x), bool)
     for c in X_SUP:
         bearing |= np.abs(x - c) < 0.5 * PLATE + 5.0
@@ -65,6 +69,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--out", default="output/fpb_quarter")
     ap.add_argument("--csv", default="")
+    ap.add_argument("--crack-halfwidth-mm", type=float, default=2.5)
     a = ap.parse_args()
     lines = ["mesh,method,h_mm,dissipated_J,crack_columns_J,bearing_zones_J,rest_J,crack_width_cells_left,"
              "crack_width_cells_right,diffuse_depth_mm,crack_columns_top_half_J,load_N_at_opening_0_2mm,"
@@ -76,7 +81,7 @@ def main():
             f = os.path.join(a.out, "%s-%s" % (method, mesh), "damage_cells.csv")
             if not os.path.exists(f):
                 continue
-            s = split(f)
+            s = split(f, a.crack_halfwidth_mm)
             P2, D2 = at_opening(os.path.dirname(f))
             print("| %s | %s | %.4f | %.4f (%.4f) | %.4f | %.4f | %d / %d (%.2f / %.2f mm) | %.2f mm | %.1f N / %.4f J |" % (
                 method, mesh, s["total"], s["crack"], s["crack_top"], s["bearing"], s["rest"], s["widths"][0], s["widths"][1],
