@@ -10,7 +10,8 @@ first damage needs about 80 N, this load is about 45 N).
      with the rigid bonded plates of the prm: the rigid plates converge at first order (coarse
      17 % too stiff, results/four_point_bending.md); the hinged plates must spread far less over
      the three meshes and lie closer to beam theory with shear (point loads and supports).
-(iii) Refusals: the explicit integrator, two MPI ranks, a hinged boundary that is also Fixed."""
+(iii) Refusals: the explicit integrator, two MPI ranks, a hinged boundary that is also prescribed.
+(iv) Opening control through the cracking with hinged plates: no plate moment at any step."""
 import os
 import shutil
 import sys
@@ -92,6 +93,29 @@ if None not in kh.values() and None not in kr.values():
     check(abs(kh["fine"] / k_theory - 1) < abs(kr["fine"] / k_theory - 1),
           "hinged fine mesh closer to beam theory (%.1f vs rigid %.1f, theory %.1f N/mm)"
           % (kh["fine"], kr["fine"], k_theory))
+
+# (iv) opening control (indirect displacement control, IMPL-EX) through the cracking with hinged
+# plates, coarse mesh, to 0.5 mm: the constraint holds on that path too (no plate moment at any
+# step) and the peak matches plate control (336.5 N at 0.3125 um steps, results/four_point_bending.md)
+PLATES_05 = ["Boundary conditions/Fixed=", "Boundary conditions/Prescribed displacement=",
+             "Boundary conditions/Hinged plate=load: y = -5e-4; support_left: y = 0, pin x; support_right: y = 0"]
+rc, so, se, out = run(PRM, PLATES_05 + [
+    "Time integrator/Quasi-static newton/Control=opening",
+    "Time integrator/Quasi-static newton/Opening probes=opening_left, opening_right",
+    "Time integrator/Quasi-static newton/Opening end=4e-4",
+    "Time integrator/Quasi-static newton/Initial step=0.0025",
+    "Time integrator/Quasi-static newton/Maximum step=0.0025", "Output/VTU frames=0"],
+    out=os.path.join(SCRATCH, "hinged_opening"))
+check(rc == 0, "opening control with hinged plates runs (rc=%d) %s" % (rc, se[-300:]))
+if rc == 0:
+    h, c = history(out)
+    P = [-x * B for x in c["reaction_load_y"]]
+    lam = c["load_factor"]
+    worst = max(abs(c["hinge_%s_moment" % n][k]) / max(1e-300, abs(c["reaction_load_y"][k]) * 1.25e-3 / 2)
+                for n in ("load_1", "load_2", "support_left", "support_right") for k in range(1, len(P)))
+    check(lam[-1] > 1 - 1e-9, "opening control reaches the plate displacement (load factor %.4f)" % lam[-1])
+    check(worst < 1e-8, "no plate moment along the opening-control path (largest %.2e of R w/2)" % worst)
+    check(abs(max(P) / 336.5 - 1) < 0.03, "peak %.1f N within 3 %% of plate control (336.5 N)" % max(P))
 
 # (iii) refusals
 rc, so, se, out = run(PRM, HINGED + ["Time integrator/Model name=explicit central difference",
