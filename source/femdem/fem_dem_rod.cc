@@ -5,6 +5,7 @@
 #include <fracas/core/input_error.h>
 #include <fracas/fe/solid_problem.h>
 #include <fracas/femdem/dem_rve.h>
+#include <fracas/femdem/explicit_box.h>
 #include <fracas/femdem/fem_dem_rod.h>
 #include <fracas/rve/rve_driven.h>
 
@@ -113,27 +114,8 @@ namespace fracas::femdem
     SolidProblem<3>  &P       = *problem;
 
     // The DEM RVEs of the material: counters, time steps, the probe's cell.
-    const auto                    *rd = dynamic_cast<const rve::RveDriven<3> *>(P.material.get());
-    std::vector<const DemRVE<3> *> dems;
-    if (rd)
-      for (unsigned s = 0; s < rd->max_slots; ++s)
-        {
-          try
-            {
-              if (auto *x = dynamic_cast<const DemRVE<3> *>(&rd->rve(s)))
-                dems.push_back(x);
-            }
-          catch (const std::out_of_range &)
-            {
-              break;
-            }
-        }
-    auto dem_steps = [&]() {
-      unsigned long n = 0;
-      for (auto *x : dems)
-        n += x->counters().steps + x->counters().adoption_steps;
-      return n;
-    };
+    const auto *rd   = rve_driven(P);
+    const auto  dems = dem_rves(rd);
 
     // Owned dofs -> (layer of nodes, component); every layer moves as one slice (periodic sides).
     const unsigned  n_layers = n_elements + 1;
@@ -152,22 +134,16 @@ namespace fracas::femdem
     // number, which depends on the partition), so that 1 and N ranks run the same arithmetic.
     const unsigned        n_local = zpos.locally_owned_size();
     const unsigned        ng      = 3 * n_layers;
-    std::vector<unsigned> group(n_local), slot(n_local);
+    std::vector<unsigned> group(n_local), member(n_local);
     for (unsigned i = 0; i < n_local; ++i)
       {
-        group[i] = 3 * static_cast<unsigned>(std::lround(zpos.begin()[i] / h)) + static_cast<unsigned>(comp.begin()[i]);
-        slot[i]  = 4 * group[i] + static_cast<unsigned>(corner.begin()[i]);
+        group[i]  = 3 * static_cast<unsigned>(std::lround(zpos.begin()[i] / h)) + static_cast<unsigned>(comp.begin()[i]);
+        member[i] = static_cast<unsigned>(corner.begin()[i]);
       }
-    std::vector<double> M(ng, 0.), U(ng, 0.), V(ng, 0.), F(ng, 0.), all(4 * ng, 0.);
-    const double        area = width * width;
-    auto                slice_sums = [&](const double *owned, std::vector<double> &out) {
-      std::fill(all.begin(), all.end(), 0.);
-      for (unsigned i = 0; i < n_local; ++i)
-        all[slot[i]] = owned[i];
-      MPI_Allreduce(MPI_IN_PLACE, all.data(), all.size(), MPI_DOUBLE, MPI_SUM, comm); // one owner per dof: exact
-      for (unsigned g = 0; g < ng; ++g)
-        out[g] = ((all[4 * g] + all[4 * g + 1]) + all[4 * g + 2]) + all[4 * g + 3];
-    };
+    const NodeGroups    slices(ng, 4, group, member, comm);
+    std::vector<double> M(ng, 0.), U(ng, 0.), V(ng, 0.), F(ng, 0.);
+    const double        area       = width * width;
+    auto                slice_sums = [&](const double *owned, std::vector<double> &out) { slices.sum(owned, out); };
     // Slice masses: rho V / 2 from each element a slice touches (the lumped mass of a box hex is
     // rho V / 8 per node); SolidProblem's lumped masses, whose last bits depend on the partition,
     // must sum to the same (checked).
@@ -235,21 +211,12 @@ namespace fracas::femdem
             out[1 + k] = q.stress.access_raw_entry(k);
             out[7 + k] = q.strain.access_raw_entry(k);
           }
-        if (with_cell && rd && !dems.empty())
+        dem::CellStatistics s;
+        if (with_cell && rd && !dems.empty() && committed_cell_statistics(*rd, q, s))
           {
-            const auto flat = rd->save_point(dealii::ArrayView<const double>(q.committed.data(), q.committed.size()));
-            if (flat.size() > 2 && dynamic_cast<const DemRVE<3> *>(&rd->rve(static_cast<unsigned>(flat[0]))))
-              {
-                const auto      &r = static_cast<const DemRVE<3> &>(rd->rve(static_cast<unsigned>(flat[0])));
-                DemPointState<3> st;
-                st.storage   = r.state_storage();
-                st.directory = r.state_directory();
-                st.restore(std::vector<double>(flat.begin() + 2, flat.end()));
-                const auto s = st.get_cell()->statistics();
-                out[13]      = s.porosity;
-                out[14]      = s.coordination;
-                out[15]      = s.mechanical_coordination;
-              }
+            out[13] = s.porosity;
+            out[14] = s.coordination;
+            out[15] = s.mechanical_coordination;
           }
       });
       MPI_Allreduce(MPI_IN_PLACE, out.data(), out.size(), MPI_DOUBLE, MPI_SUM, comm);
@@ -279,7 +246,7 @@ namespace fracas::femdem
       }
     auto write_row = [&](const double t, const unsigned long n, const double R, const std::vector<double> &p,
                          const bool cell) {
-      const unsigned long ds = dealii::Utilities::MPI::sum(dem_steps(), comm);
+      const unsigned long ds = dealii::Utilities::MPI::sum(dem_steps(dems), comm);
       if (rank != 0)
         return;
       // raw entries of a SymmetricTensor<2,3>: xx yy zz xy xz yz
@@ -319,8 +286,7 @@ namespace fracas::femdem
               V[g] += dt * F[g] / M[g];
             U[g] += dt * V[g];
           }
-        for (unsigned i = 0; i < n_local; ++i)
-          u.begin()[i] = U[group[i]];
+        slices.scatter(U, u.begin());
         u_old_g = u_g;
         u_g     = u;
         P.internal_force(u_g, u_old_g, f_int, t + dt, dt);
@@ -343,14 +309,6 @@ namespace fracas::femdem
       }
     const double wall = prep_seconds + std::chrono::duration<double>(clock::now() - t0).count();
 
-    // Load balance: DEM steps of each rank.
-    const unsigned long        mine = dem_steps();
-    std::vector<unsigned long> per_rank(n_ranks);
-    MPI_Allgather(&mine, 1, MPI_UNSIGNED_LONG, per_rank.data(), 1, MPI_UNSIGNED_LONG, comm);
-    const double total = std::accumulate(per_rank.begin(), per_rank.end(), 0.);
-    const double mean  = total / n_ranks;
-    const double mx    = *std::max_element(per_rank.begin(), per_rank.end());
-
     Json &s = *ctx.summary;
     s.set("scene", "fem dem rod").set("ranks", n_ranks).set("cells", static_cast<unsigned long>(P.n_cells_global()));
     Json &m = s.object("metrics");
@@ -360,32 +318,8 @@ namespace fracas::femdem
     m.set("initial_sigma_zz", sigma_zz0);
     m.set("slice_mass_consistency", mass_consistency);
     m.set("slice_force_consistency", consistency); // max |A sigma . e_z - sum f_int| / max slice force
-    m.set("dem_steps", static_cast<unsigned long>(total));
-    m.set("dem_steps_per_rank", std::vector<double>(per_rank.begin(), per_rank.end()));
-    m.set("dem_steps_max_over_mean", mean > 0 ? mx / mean : 1.);
-    unsigned long updates = 0, unconv = 0;
-    for (auto *x : dems)
-      updates += x->counters().updates, unconv += x->counters().unconverged;
-    m.set("dem_updates", dealii::Utilities::MPI::sum(updates, comm));
-    m.set("dem_relaxations_not_converged", dealii::Utilities::MPI::sum(unconv, comm));
-    if (!dems.empty())
-      {
-        // time steps at both scales (seed eqs. 2.63-2.66)
-        const auto  &cd   = dems.front()->data();
-        const auto  &cs   = dems.front()->settings();
-        const double xi_f = std::max(cs.contact.normal_damping, cs.contact.tangent_damping);
-        const double xi_c = coarse_damping;
-        const double w_c  = 2. / P.critical_time_step(); // undamped omega_max^c of the coarse mesh
-        const double dtc  = 2. / w_c * (std::sqrt(1 + xi_c * xi_c) - xi_c);
-        const double psi  = (std::sqrt(1 + xi_c * xi_c) - xi_c) / (std::sqrt(1 + xi_f * xi_f) - xi_f);
-        m.set("grains", cd.cell.n_grains()).set("porosity", cd.porosity).set("coordination", cd.coordination);
-        m.set("fine_time_step", cd.cell.time_step()).set("fine_critical_time_step_eq_2_63", cd.critical_time_step);
-        m.set("omega_max_fine", cd.omega_max).set("omega_max_coarse", w_c);
-        m.set("coarse_critical_time_step_damped_eq_2_65", dtc);
-        m.set("alpha_eq_2_66", psi * cd.omega_max / w_c).set("psi_eq_2_66", psi);
-        m.set("fine_steps_per_coarse_step_per_point", updates > 0 ? double(mine) / double(updates) : 0.);
-        m.set("dem_density_scaling", cs.density_scaling);
-      }
+    // load balance (DEM steps of each rank) and the time steps at both scales (eqs. 2.63-2.66)
+    report_dem_metrics(m, dems, P.critical_time_step(), coarse_damping, comm);
     Json &tm = s.object("timers");
     tm.set("preparation_s", prep_seconds).set("wall_s", wall);
   }

@@ -11,3 +11,5 @@ add_test(NAME femdem_rod_ranks
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/rod_ranks.sh $<TARGET_FILE:fracas-femdem>
           ${CMAKE_SOURCE_DIR}/prm/fem_dem_rod.prm ${CMAKE_CURRENT_BINARY_DIR}/rod_ranks ${FRACAS_MPIEXEC})
 set_tests_properties(femdem_rod_ranks PROPERTIES LABELS "mpi;fast")
+# The simple-shear shear band (seed §2.3.4) on a tiny block: periodic ties, p0 held, reactions, imperfect cell.
+fracas_add_unit_test(femdem_simple_shear simple_shear.cc LIBS fracas_femdem)

@@ -1,0 +1,24 @@
+#!/bin/bash
+# Reproduces results/fem_dem_simple_shear.{csv,png,md numbers} (FEM x DEM example c, the simple-shear shear
+# band, seed §2.3.4): packs the 300-grain cell (prm/fem_dem_simple_shear_packing.prm), runs
+# prm/fem_dem_simple_shear.prm on one rank (niced), then plots and writes the band / cost numbers
+# (scripts/fem_dem_simple_shear_plot.py). Run from the repository root after building
+# (cmake --build build --target fracas-femdem). SKIP_PACKING=1 reuses out-fem-dem/simple_shear/packing.state;
+# NO_RUN=1 only re-plots. Extra arguments go to the driver (e.g. --set "Scene/Fem dem simple shear/Loading time=0.2").
+set -euo pipefail
+B=${BUILD:-build}
+FD=$B/source/femdem/fracas-femdem
+OUT=${OUT:-out-fem-dem/simple_shear/run}
+RES=${RES:-results}
+export OMP_WAIT_POLICY=passive OMP_NUM_THREADS=1
+mkdir -p out-fem-dem/simple_shear/packing $OUT $RES
+if [ -z "${SKIP_PACKING:-}" ] || [ ! -f out-fem-dem/simple_shear/packing.state ]; then
+  /usr/bin/time -f "%e" -o out-fem-dem/simple_shear/packing/time \
+    $FD prm/fem_dem_simple_shear_packing.prm --output-dir out-fem-dem/simple_shear/packing > out-fem-dem/simple_shear/packing/log
+fi
+if [ -z "${NO_RUN:-}" ]; then
+  /usr/bin/time -f "%e" -o $OUT/time nice -n 10 $FD prm/fem_dem_simple_shear.prm --output-dir $OUT "$@" > $OUT/log
+fi
+if [ -z "${NO_PLOT:-}" ]; then
+  /usr/bin/python3 scripts/fem_dem_simple_shear_plot.py $OUT $RES out-fem-dem/simple_shear/packing
+fi

@@ -1,0 +1,165 @@
+#!/usr/bin/python3
+"""FEM x DEM example (c), the simple-shear shear band (seed §2.3.4): plots and numbers.
+Usage: fem_dem_simple_shear_plot.py RUN_DIR RESULTS_DIR [PACKING_DIR]
+Reads RUN_DIR/{shear.csv,cells.csv,summary.json}; writes RESULTS_DIR/fem_dem_simple_shear.csv (the global
+history at the cell-sample rows), fem_dem_simple_shear_profile.csv (row averages over the height at the
+sample nearest the profile strain, 12 % or the last one), fem_dem_simple_shear.png, and
+fem_dem_simple_shear_numbers.json (band, rotations, cost, the pure-DEM extrapolation) that the .md quotes.
+
+Band: the rows whose porosity increase since the start exceeds half the largest row increase (and, as a
+second measure, whose mean point shear strain exceeds half way from the global shear strain to the row
+maximum); thickness = number of such rows x row height (the coarse mesh resolves the band to one row,
+9.83 mm), also in mean grain diameters of the packing.
+Cost comparison (an extrapolation, not a run): the pure-DEM specimen of the same volume has
+N = (1 - n) V / E[pi d^3 / 6] grains (n, the size range: the packing); its cost is N grains x the DEM steps
+it needs x the DEM cost per grain-step measured in this run; the steps are taken (A) as the DEM steps per
+unit strain of this run's cells (a lower bound: a large specimen needs more for its waves to cross), and
+(B) from a quasi-static inertial number I = 1e-3 at the cells' fine time step."""
+import csv, json, math, os, sys
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+
+run, res = sys.argv[1], sys.argv[2]
+pack = sys.argv[3] if len(sys.argv) > 3 else None
+PROFILE_STRAIN = 0.12
+
+def read(path):
+    rows = list(csv.DictReader(open(path)))
+    return {k: np.array([float(r[k]) if r[k] != "" else np.nan for r in rows]) for k in rows[0]}
+
+s = read(os.path.join(run, "shear.csv"))
+c = read(os.path.join(run, "cells.csv"))
+summ = json.load(open(os.path.join(run, "summary.json")))
+m = summ["metrics"]
+wall = summ["timers"]["wall_s"]
+ny = int(c["row"].max()); nx = int(c["column"].max())
+H = 0.118; hy = float(2 * c["y_center"][c["row"] == 1][0])
+H = hy * ny
+
+# global history at the rows with cell statistics
+have = np.isfinite(s["porosity"])
+keep = ["gamma", "tau_bottom", "tau_top", "sigma_v_bottom", "mean_stress", "porosity", "coordination",
+        "mechanical_coordination", "kinetic_over_work", "dem_steps", "wall_s"]
+with open(os.path.join(res, "fem_dem_simple_shear.csv"), "w") as f:
+    f.write(",".join(keep) + "\n")
+    for i in np.nonzero(have)[0]:
+        f.write(",".join("%.8g" % s[k][i] for k in keep) + "\n")
+
+steps = np.unique(c["step"])
+def at_step(st):
+    sel = c["step"] == st
+    return {k: v[sel] for k, v in c.items()}
+def rows_avg(d, k):
+    return np.array([np.mean(d[k][d["row"] == r]) for r in range(1, ny + 1)])
+g_of = {st: at_step(st)["gamma"][0] for st in steps}
+target = min(steps, key=lambda st: abs(g_of[st] - PROFILE_STRAIN))
+d0, dp, dl = at_step(steps[0]), at_step(target), at_step(steps[-1])
+gam_p = g_of[target]
+n0, npf = rows_avg(d0, "porosity"), rows_avg(dp, "porosity")
+gx_p = rows_avg(dp, "gamma_xy")
+rot0, rotp = rows_avg(d0, "mean_rotation"), rows_avg(dp, "mean_rotation")
+dn = npf - n0
+band_n = dn > 0.5 * dn.max() if dn.max() > 0 else np.zeros(ny, bool)
+thr_g = gam_p + 0.5 * (gx_p.max() - gam_p)
+band_g = gx_p > thr_g
+y = (np.arange(ny) + 0.5) * hy
+with open(os.path.join(res, "fem_dem_simple_shear_profile.csv"), "w") as f:
+    f.write("row,y_mm,porosity_start,porosity_at_profile,gamma_xy_at_profile,mean_rotation_start,"
+            "mean_rotation_at_profile,in_band_porosity,in_band_shear\n")
+    for r in range(ny):
+        f.write("%d,%.3f,%.6f,%.6f,%.6f,%.6f,%.6f,%d,%d\n" % (r + 1, y[r] * 1e3, n0[r], npf[r], gx_p[r], rot0[r],
+                                                        rotp[r], band_n[r], band_g[r]))
+
+# grain diameters of the packing (uniform in diameter between d_min and d_max) for the band and the count
+d_min, d_max = 0.43e-3, 1.18e-3
+d_mean = 0.5 * (d_min + d_max)
+Ed3 = (d_max ** 4 - d_min ** 4) / (4 * (d_max - d_min))
+W, T = 0.0506, 0.0127
+V = W * H * T
+n_pack = m["porosity"]
+N_pure = (1 - n_pack) * V / (math.pi / 6 * Ed3)
+
+# rotations: cells of the band rows (porosity measure) against the others, at the profile and last sample
+def rot_split(d):
+    inb = np.isin(d["row"].astype(int), np.nonzero(band_n)[0] + 1)
+    return float(np.mean(d["mean_rotation"][inb])) if inb.any() else float("nan"), \
+           float(np.mean(d["mean_rotation"][~inb])), float(np.mean(d["max_rotation"][inb])) if inb.any() else float("nan"), \
+           float(np.mean(d["max_rotation"][~inb]))
+
+grains = m["grains"]; n_points = nx * ny
+dem_steps = m["dem_steps"]
+grain_steps = 0.
+for st in [steps[-1]]:
+    d = at_step(st)
+grain_steps = dem_steps * grains  # the imperfect cell has fewer grains: an upper bound by 25 / 200 on one cell
+cost_per_grain_step = wall / grain_steps
+gam_end = float(s["gamma"][-1])
+steps_per_strain = dem_steps / n_points / gam_end  # mean DEM steps of one cell per unit shear strain
+pure_A = N_pure * steps_per_strain * PROFILE_STRAIN * cost_per_grain_step
+ours_at = wall * PROFILE_STRAIN / gam_end
+# (B) quasi-static pure DEM: inertial number I = gamma_dot d / sqrt(p / rho_s) = 1e-3
+rho_s, p = 2650., 416e3
+gdot = 1e-3 * math.sqrt(p / rho_s) / d_mean
+dt_f = m["fine_time_step"]
+steps_B = PROFILE_STRAIN / gdot / dt_f
+pure_B = N_pure * steps_B * cost_per_grain_step
+num = {
+    "profile_sample_step": int(target), "profile_shear_strain": gam_p,
+    "band_rows_porosity": [int(r) + 1 for r in np.nonzero(band_n)[0]],
+    "band_rows_shear": [int(r) + 1 for r in np.nonzero(band_g)[0]],
+    "band_thickness_mm_porosity": float(band_n.sum() * hy * 1e3),
+    "band_thickness_mm_shear": float(band_g.sum() * hy * 1e3),
+    "band_thickness_grain_diameters_porosity": float(band_n.sum() * hy / d_mean),
+    "band_thickness_grain_diameters_shear": float(band_g.sum() * hy / d_mean),
+    "row_height_mm": hy * 1e3, "mean_grain_diameter_mm": d_mean * 1e3,
+    "max_row_shear_over_global": float(gx_p.max() / gam_p) if gam_p > 0 else float("nan"),
+    "row_of_max_shear": int(np.argmax(gx_p)) + 1, "row_of_max_porosity_increase": int(np.argmax(dn)) + 1,
+    "rotation_mean_in_out_at_profile": rot_split(dp)[:2], "rotation_max_in_out_at_profile": rot_split(dp)[2:],
+    "rotation_mean_in_out_last": rot_split(dl)[:2], "rotation_mean_start": float(np.mean(d0["mean_rotation"])),
+    "peak_tau_kPa": float(np.nanmax(s["tau_bottom"]) / 1e3), "gamma_at_peak": float(s["gamma"][np.nanargmax(s["tau_bottom"])]),
+    "final_gamma": gam_end, "wall_s": wall, "dem_steps": dem_steps, "grains_per_cell": grains,
+    "grain_steps": grain_steps, "cost_per_grain_step_s": cost_per_grain_step,
+    "dem_steps_per_cell_per_unit_strain": steps_per_strain,
+    "pure_dem_volume_m3": V, "pure_dem_grains": N_pure, "packing_porosity": n_pack,
+    "fem_dem_wall_to_profile_strain_s": ours_at,
+    "pure_dem_A_same_steps_per_strain_s": pure_A, "ratio_A": pure_A / ours_at,
+    "pure_dem_B_inertial_number_steps": steps_B, "pure_dem_B_s": pure_B, "ratio_B": pure_B / ours_at,
+}
+json.dump(num, open(os.path.join(res, "fem_dem_simple_shear_numbers.json"), "w"), indent=1)
+print(json.dumps(num, indent=1))
+
+fig, ax = plt.subplots(2, 3, figsize=(14, 8))
+gp = s["gamma"] * 100
+ax[0, 0].plot(gp, s["tau_bottom"] / 1e3, label="bottom reaction / area")
+ax[0, 0].plot(gp, s["tau_top"] / 1e3, lw=0.7, label="top driver / area")
+ax[0, 0].plot(gp, s["sigma_v_bottom"] / 1e3, lw=0.7, label="vertical stress (bottom)")
+ax[0, 0].set_xlabel("shear strain u_x(top)/h (%)"); ax[0, 0].set_ylabel("kPa"); ax[0, 0].legend(fontsize=8)
+ax[0, 0].set_title("shear stress (Fig. 2.10)")
+ax[0, 1].plot(gp, s["mean_stress"] / 1e3); ax[0, 1].set_xlabel("shear strain (%)")
+ax[0, 1].set_ylabel("mean stress of the points (kPa)"); ax[0, 1].set_title("mean stress (Fig. 2.11)")
+ax[0, 2].plot(gp[have], s["porosity"][have], "o-", ms=3, label="porosity")
+ax2 = ax[0, 2].twinx()
+ax2.plot(gp[have], s["coordination"][have], "s-", ms=3, color="C1", label="coordination")
+ax[0, 2].set_xlabel("shear strain (%)"); ax[0, 2].set_ylabel("porosity (mean of the cells)")
+ax2.set_ylabel("coordination number", color="C1"); ax[0, 2].set_title("porosity, coordination (Figs. 2.12-2.13)")
+ax[1, 0].plot(n0, y * 1e3, "o-", label="start")
+ax[1, 0].plot(npf, y * 1e3, "s-", label="gamma = %.1f %%" % (gam_p * 100))
+for r in np.nonzero(band_n)[0]:
+    ax[1, 0].axhspan(r * hy * 1e3, (r + 1) * hy * 1e3, color="0.9")
+ax[1, 0].set_xlabel("porosity (row average)"); ax[1, 0].set_ylabel("height (mm)"); ax[1, 0].legend(fontsize=8)
+ax[1, 0].set_title("porosity profile (Fig. 2.14a)")
+ax[1, 1].plot(gx_p * 100, y * 1e3, "o-"); ax[1, 1].axvline(gam_p * 100, color="0.5", lw=0.7)
+ax[1, 1].set_xlabel("point shear strain gamma_xy, row average (%)"); ax[1, 1].set_ylabel("height (mm)")
+ax[1, 1].set_title("shear strain profile at gamma = %.1f %%" % (gam_p * 100))
+gs = np.array([g_of[st] for st in steps]) * 100
+ins, outs = [], []
+for st in steps:
+    a = rot_split(at_step(st)); ins.append(a[0]); outs.append(a[1])
+ax[1, 2].plot(gs, ins, "o-", ms=3, label="cells in the band rows")
+ax[1, 2].plot(gs, outs, "s-", ms=3, label="cells outside")
+ax[1, 2].set_xlabel("shear strain (%)"); ax[1, 2].set_ylabel("mean |rotation| of the grains (rad)")
+ax[1, 2].legend(fontsize=8); ax[1, 2].set_title("grain rotations (Fig. 2.14b)")
+fig.tight_layout()
+fig.savefig(os.path.join(res, "fem_dem_simple_shear.png"), dpi=110)

@@ -1,0 +1,131 @@
+// Shared pieces of the explicit FEM x DEM scenes (see include/fracas/femdem/explicit_box.h).
+#include <deal.II/base/mpi.h>
+
+#include <fracas/femdem/explicit_box.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace fracas::femdem
+{
+  NodeGroups::NodeGroups(const unsigned n_groups, const unsigned members_per_group, const std::vector<unsigned> &group,
+                         const std::vector<unsigned> &member, MPI_Comm comm)
+    : ng(n_groups), nm(members_per_group), grp(group), slot(group.size()), comm(comm), all(n_groups * members_per_group, 0.)
+  {
+    for (std::size_t i = 0; i < group.size(); ++i)
+      {
+        if (group[i] >= ng || member[i] >= nm)
+          throw std::logic_error("NodeGroups: group or member out of range");
+        slot[i] = nm * group[i] + member[i];
+      }
+  }
+
+  void NodeGroups::sum(const double *owned, std::vector<double> &out) const
+  {
+    std::fill(all.begin(), all.end(), 0.);
+    for (std::size_t i = 0; i < slot.size(); ++i)
+      all[slot[i]] = owned[i];
+    MPI_Allreduce(MPI_IN_PLACE, all.data(), all.size(), MPI_DOUBLE, MPI_SUM, comm); // one owner per dof: exact
+    out.resize(ng);
+    for (unsigned g = 0; g < ng; ++g)
+      {
+        double s = all[nm * g];
+        for (unsigned k = 1; k < nm; ++k)
+          s += all[nm * g + k];
+        out[g] = s;
+      }
+  }
+
+  void NodeGroups::scatter(const std::vector<double> &values, double *owned) const
+  {
+    for (std::size_t i = 0; i < grp.size(); ++i)
+      owned[i] = values[grp[i]];
+  }
+
+  const rve::RveDriven<3> *rve_driven(const SolidProblem<3> &P)
+  {
+    return dynamic_cast<const rve::RveDriven<3> *>(P.material.get());
+  }
+
+  std::vector<const DemRVE<3> *> dem_rves(const rve::RveDriven<3> *rd)
+  {
+    std::vector<const DemRVE<3> *> dems;
+    if (rd)
+      for (unsigned s = 0; s < rd->max_slots; ++s)
+        {
+          try
+            {
+              if (auto *x = dynamic_cast<const DemRVE<3> *>(&rd->rve(s)))
+                dems.push_back(x);
+            }
+          catch (const std::out_of_range &)
+            {
+              break;
+            }
+        }
+    return dems;
+  }
+
+  unsigned long dem_steps(const std::vector<const DemRVE<3> *> &dems)
+  {
+    unsigned long n = 0;
+    for (auto *x : dems)
+      n += x->counters().steps + x->counters().adoption_steps;
+    return n;
+  }
+
+  bool committed_cell_statistics(const rve::RveDriven<3> &rd, const QuadraturePointState<3> &q, dem::CellStatistics &out)
+  {
+    const auto flat = rd.save_point(dealii::ArrayView<const double>(q.committed.data(), q.committed.size()));
+    if (flat.size() <= 2)
+      return false;
+    const auto *r = dynamic_cast<const DemRVE<3> *>(&rd.rve(static_cast<unsigned>(flat[0])));
+    if (!r)
+      return false;
+    DemPointState<3> st;
+    st.storage   = r->state_storage();
+    st.directory = r->state_directory();
+    st.restore(std::vector<double>(flat.begin() + 2, flat.end()));
+    out = st.get_cell()->statistics();
+    return true;
+  }
+
+  void report_dem_metrics(Json &m, const std::vector<const DemRVE<3> *> &dems, const double coarse_critical_dt,
+                          const double xi_c, MPI_Comm comm)
+  {
+    const unsigned             n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
+    const unsigned long        mine    = dem_steps(dems);
+    std::vector<unsigned long> per_rank(n_ranks);
+    MPI_Allgather(&mine, 1, MPI_UNSIGNED_LONG, per_rank.data(), 1, MPI_UNSIGNED_LONG, comm);
+    const double total = std::accumulate(per_rank.begin(), per_rank.end(), 0.);
+    const double mean  = total / n_ranks;
+    const double mx    = *std::max_element(per_rank.begin(), per_rank.end());
+    m.set("dem_steps", static_cast<unsigned long>(total));
+    m.set("dem_steps_per_rank", std::vector<double>(per_rank.begin(), per_rank.end()));
+    m.set("dem_steps_max_over_mean", mean > 0 ? mx / mean : 1.);
+    unsigned long updates = 0, unconv = 0;
+    for (auto *x : dems)
+      updates += x->counters().updates, unconv += x->counters().unconverged;
+    m.set("dem_updates", dealii::Utilities::MPI::sum(updates, comm));
+    m.set("dem_relaxations_not_converged", dealii::Utilities::MPI::sum(unconv, comm));
+    if (!dems.empty())
+      {
+        // time steps at both scales (seed eqs. 2.63-2.66)
+        const auto  &cd   = dems.front()->data();
+        const auto  &cs   = dems.front()->settings();
+        const double xi_f = std::max(cs.contact.normal_damping, cs.contact.tangent_damping);
+        const double w_c  = 2. / coarse_critical_dt; // undamped omega_max^c of the coarse mesh
+        const double dtc  = 2. / w_c * (std::sqrt(1 + xi_c * xi_c) - xi_c);
+        const double psi  = (std::sqrt(1 + xi_c * xi_c) - xi_c) / (std::sqrt(1 + xi_f * xi_f) - xi_f);
+        m.set("grains", cd.cell.n_grains()).set("porosity", cd.porosity).set("coordination", cd.coordination);
+        m.set("fine_time_step", cd.cell.time_step()).set("fine_critical_time_step_eq_2_63", cd.critical_time_step);
+        m.set("omega_max_fine", cd.omega_max).set("omega_max_coarse", w_c);
+        m.set("coarse_critical_time_step_damped_eq_2_65", dtc);
+        m.set("alpha_eq_2_66", psi * cd.omega_max / w_c).set("psi_eq_2_66", psi);
+        m.set("fine_steps_per_coarse_step_per_point", updates > 0 ? double(mine) / double(updates) : 0.);
+        m.set("dem_density_scaling", cs.density_scaling);
+      }
+  }
+} // namespace fracas::femdem

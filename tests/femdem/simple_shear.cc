@@ -1,0 +1,273 @@
+// The simple-shear scene (seed §2.3.4) on a tiny block, through the scene class as the driver runs it:
+// (1) linear elastic: the periodic ties (x = 0 / x = W and z = 0 / z = T move together), the fixed
+//     bottom and the prescribed top as SolidProblem's displacement vector has them, a homogeneous
+//     simple shear u_x = gamma y, and tau = G gamma from the bottom reaction and from the top driver
+//     (equal and opposite: the loading is quasi-static);
+// (2) DEM cells at the points (100 grains) with one imperfect cell (grains removed): the imperfect
+//     element is the one asked for, the vertical stress stays at p0, the top and bottom shear
+//     reactions agree, and the porosity / coordination / rotation samples are there;
+// (3) a row outside the mesh is refused naming the parameter.
+#define BOOST_TEST_MODULE femdem_simple_shear
+#include <boost/test/unit_test.hpp>
+
+#include <deal.II/base/mpi.h>
+
+#include <fracas/core/driver.h>
+#include <fracas/core/input_error.h>
+#include <fracas/core/json.h>
+#include <fracas/femdem/fem_dem_simple_shear.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+using namespace fracas;
+
+namespace
+{
+  struct Mpi
+  {
+    Mpi()
+    {
+      static dealii::Utilities::MPI::MPI_InitFinalize mpi(boost::unit_test::framework::master_test_suite().argc,
+                                                          boost::unit_test::framework::master_test_suite().argv, 1);
+    }
+  };
+  BOOST_TEST_GLOBAL_FIXTURE(Mpi);
+
+  using Columns = std::map<std::string, std::vector<double>>;
+  Columns read_csv(const std::string &file)
+  {
+    std::ifstream            in(file);
+    std::string              line, h;
+    std::getline(in, line);
+    std::vector<std::string> names;
+    std::istringstream       hs(line);
+    while (std::getline(hs, h, ','))
+      names.push_back(h);
+    Columns cols;
+    while (std::getline(in, line))
+      {
+        std::istringstream ls(line);
+        std::string        v;
+        for (const auto &n : names)
+          {
+            std::getline(ls, v, ',');
+            cols[n].push_back(v.empty() ? NAN : std::stod(v));
+          }
+      }
+    return cols;
+  }
+
+  void run(const std::string &text, const std::string &dir, Json &summary)
+  {
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    dealii::ParameterHandler prm;
+    declare_parameters(prm);
+    prm.parse_input_from_string(text);
+    femdem::FemDemSimpleShearScene scene;
+    prm.enter_subsection("Scene");
+    prm.enter_subsection("Fem dem simple shear");
+    scene.parse_parameters(prm);
+    prm.leave_subsection();
+    prm.leave_subsection();
+    RunContext ctx;
+    ctx.comm             = MPI_COMM_WORLD;
+    ctx.output_directory = dir;
+    ctx.prm              = &prm;
+    ctx.summary          = &summary;
+    scene.check_consistency(ctx);
+    scene.run(ctx);
+  }
+
+  // 3 x 2 x 1 elements of 10 mm: W = 30 mm, H = 20 mm, T = 10 mm
+  const std::string block = R"(
+set Dimension = 3
+subsection Scene
+  set Model name = fem dem simple shear
+  subsection Fem dem simple shear
+    set Width = 0.03
+    set Height = 0.02
+    set Thickness = 0.01
+    set Elements across = 3
+    set Elements over height = 2
+)";
+  const std::string fe = R"(
+  end
+end
+subsection Finite elements
+  set Quadrature = one point
+  set Hourglass coefficient = 0.05
+end
+)";
+
+  /** The ties, the fixed bottom and the prescribed top in nodes.csv (SolidProblem's vector). */
+  void check_nodes(const std::string &dir, const double u_top, const unsigned nx, const unsigned ny)
+  {
+    const auto c = read_csv(dir + "/nodes.csv");
+    BOOST_TEST(c.at("i").size() == 2u * (nx + 1) * (ny + 1));
+    auto at = [&](unsigned i, unsigned j, unsigned k) { return (k * (ny + 1) + j) * (nx + 1) + i; };
+    double top_uy = c.at("u_y")[at(0, ny, 0)];
+    for (unsigned k = 0; k < 2; ++k)
+      for (unsigned j = 0; j <= ny; ++j)
+        for (unsigned i = 0; i <= nx; ++i)
+          for (const char *d : {"u_x", "u_y", "u_z"})
+            {
+              const double v = c.at(d)[at(i, j, k)];
+              BOOST_TEST(v == c.at(d)[at(i % nx, j, 0)]); // periodic ties in x and z: exactly equal
+              if (j == 0)
+                BOOST_TEST(v == 0.);
+            }
+    for (unsigned i = 0; i <= nx; ++i)
+      {
+        BOOST_TEST(c.at("u_x")[at(i, ny, 0)] == u_top, boost::test_tools::tolerance(1e-10));
+        BOOST_TEST(c.at("u_y")[at(i, ny, 0)] == top_uy); // the platen: one vertical displacement
+        BOOST_TEST(c.at("u_z")[at(i, ny, 0)] == 0.);
+      }
+  }
+} // namespace
+
+BOOST_AUTO_TEST_CASE(elastic_block_shears_homogeneously_with_equal_and_opposite_reactions)
+{
+  // G = 10 MPa / 2.5 = 4 MPa, rho = 1650: c_s = 49.2 m/s, the layer's shear period 4 H / c_s = 1.63 ms;
+  // loaded over 20 periods (velocity ramp over 10) to gamma = 1e-3: tau = G gamma = 4 kPa.
+  const std::string text = block + R"(
+    set Vertical stress = 0
+    set Final shear strain = 1e-3
+    set Loading time = 0.0326
+    set Ramp time = 0.0163
+    set Time step = 5e-5
+    set Imperfect row = 0
+    set Output interval = 10
+    set Cell statistics interval = 100
+)" + fe + R"(
+subsection Material model
+  set Model name = linear elastic
+  subsection Linear elastic
+    set Density = 1650
+    set Young's modulus = 10e6
+    set Poisson's ratio = 0.25
+  end
+end
+)";
+  Json summary;
+  run(text, "femdem_simple_shear_elastic", summary);
+  check_nodes("femdem_simple_shear_elastic", 1e-3 * 0.02, 3, 2);
+  const auto   s   = read_csv("femdem_simple_shear_elastic/shear.csv");
+  const double tau = 4e6 * 1e-3;
+  BOOST_TEST(s.at("gamma").back() == 1e-3, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(s.at("tau_bottom").back() == tau, boost::test_tools::tolerance(0.03));
+  BOOST_TEST(s.at("tau_top").back() == tau, boost::test_tools::tolerance(0.03));
+  BOOST_TEST(s.at("tau_points").back() == tau, boost::test_tools::tolerance(0.03));
+  // homogeneous: the middle row of nodes moves by gamma y
+  const auto n = read_csv("femdem_simple_shear_elastic/nodes.csv");
+  BOOST_TEST(n.at("u_x")[4 + 1] == 0.5 * 1e-3 * 0.02, boost::test_tools::tolerance(0.03));
+  BOOST_TEST(summary.dump(0).find("max_top_bottom_shear_mismatch_after_ramp") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(dem_block_holds_p0_and_the_imperfect_cell_is_where_asked)
+{
+  const std::string cell = R"(
+        set Number of grains = 100
+        set Minimum diameter = 0.8e-3
+        set Maximum diameter = 1.0e-3
+        set Size distribution = uniform diameter
+        set Random seed = 3
+        set Unbalanced force tolerance = 0.05
+        set Apply steps = 10
+        set Minimum relaxation steps = 10
+        set Maximum relaxation steps = 500
+)";
+  // mass scaling 100: critical step ~0.15 ms, the layer's shear period ~1.8 ms; 4 periods to 0.2 %
+  const std::string text = block + R"(
+    set Vertical stress = 416e3
+    set Final shear strain = 2e-3
+    set Loading time = 7.2e-3
+    set Ramp time = 3.6e-3
+    set Time step = 1.2e-4
+    set Mass scaling = 100
+    set Imperfect row = 2
+    set Imperfect column = 2
+    set Imperfect RVE = 2
+    set Output interval = 1
+    set Cell statistics interval = 20
+)" + fe + R"(
+subsection Material model
+  set Model name = rve-driven
+  subsection Rve-driven
+    set Initial RVE = 1
+    subsection RVE 1
+      set Model name = DEM
+      subsection DEM
+)" + cell + R"(
+      end
+    end
+    subsection RVE 2
+      set Model name = DEM
+      subsection DEM
+)" + cell + R"(
+        set Grains removed = 5
+      end
+    end
+  end
+end
+)";
+  Json summary;
+  run(text, "femdem_simple_shear_dem", summary);
+  check_nodes("femdem_simple_shear_dem", 2e-3 * 0.02, 3, 2);
+  const auto s = read_csv("femdem_simple_shear_dem/shear.csv");
+  BOOST_TEST(s.at("step").size() == 61u);
+  // the vertical stress from the bottom reaction stays at p0 (the platen carries p0 W T)
+  for (std::size_t k = 0; k < s.at("step").size(); ++k)
+    BOOST_TEST(s.at("sigma_v_bottom")[k] == 416e3, boost::test_tools::tolerance(0.05));
+  // sheared: a positive shear stress, equal from the bottom reaction and from the top driver
+  const double tb = s.at("tau_bottom").back(), tt = s.at("tau_top").back();
+  BOOST_TEST_MESSAGE("tau bottom " << tb << " top " << tt << " points " << s.at("tau_points").back());
+  BOOST_TEST(tb > 20e3);
+  BOOST_TEST(tt == tb, boost::test_tools::tolerance(0.1));
+  BOOST_TEST(std::isfinite(s.at("porosity").back()));
+  BOOST_TEST(std::isnan(s.at("porosity")[1]));
+  // the imperfect element (row 2, column 2) has the cell with 5 grains removed, the others 100 grains
+  const auto c = read_csv("femdem_simple_shear_dem/cells.csv");
+  BOOST_TEST(c.at("row").size() == 4u * 6u); // steps 0, 20, 40, 60
+  for (std::size_t k = 0; k < c.at("row").size(); ++k)
+    {
+      const bool imperfect = c.at("row")[k] == 2 && c.at("column")[k] == 2;
+      BOOST_TEST(c.at("grains")[k] == (imperfect ? 95. : 100.));
+      BOOST_TEST(c.at("slot")[k] == (imperfect ? 1. : 0.));
+      BOOST_TEST(c.at("porosity")[k] > 0.3);
+      BOOST_TEST(c.at("porosity")[k] < 0.5);
+      BOOST_TEST(c.at("coordination")[k] > 3.);
+      BOOST_TEST(c.at("mean_rotation")[k] >= 0.);
+    }
+  const std::string js = summary.dump(0);
+  for (const char *k : {"alpha_eq_2_66", "dem_steps", "imperfect_points", "loading_time_in_shear_periods"})
+    BOOST_TEST(js.find(k) != std::string::npos, k);
+}
+
+BOOST_AUTO_TEST_CASE(a_row_outside_the_mesh_is_refused)
+{
+  const std::string text = block + R"(
+    set Imperfect row = 3
+)" + fe;
+  dealii::ParameterHandler prm;
+  declare_parameters(prm);
+  prm.parse_input_from_string(text);
+  femdem::FemDemSimpleShearScene scene;
+  prm.enter_subsection("Scene");
+  prm.enter_subsection("Fem dem simple shear");
+  bool thrown = false;
+  try
+    {
+      scene.parse_parameters(prm);
+    }
+  catch (const InputError &e)
+    {
+      thrown = std::string(e.what()).find("Scene/Fem dem simple shear/Imperfect row") != std::string::npos;
+      BOOST_TEST_MESSAGE(e.what());
+    }
+  BOOST_TEST(thrown);
+}
