@@ -4,7 +4,8 @@
 # prm/fem_dem_simple_shear.prm on one rank (niced), then plots and writes the band / cost numbers
 # (scripts/fem_dem_simple_shear_plot.py). Run from the repository root after building
 # (cmake --build build --target fracas-femdem). SKIP_PACKING=1 reuses out-fem-dem/simple_shear/packing.state;
-# NO_RUN=1 only re-plots. Extra arguments go to the driver (e.g. --set "Scene/Fem dem simple shear/Loading time=0.2").
+# NO_RUN=1 only re-plots; VARIANTS=1 also runs the one-element imperfection at two loading rates (below).
+# Extra arguments go to the driver (e.g. --set "Scene/Fem dem simple shear/Loading time=0.2").
 set -euo pipefail
 B=${BUILD:-build}
 FD=$B/source/femdem/fracas-femdem
@@ -19,6 +20,22 @@ fi
 if [ -z "${NO_RUN:-}" ]; then
   /usr/bin/time -f "%e" -o $OUT/time nice -n 10 $FD prm/fem_dem_simple_shear.prm --output-dir $OUT "$@" > $OUT/log
 fi
+# VARIANTS=1: the imperfect cell in one element only (row 9, column 3), at the prm's loading rate and at
+# half of it (twice the loading time and ramp)
+S="Scene/Fem dem simple shear"
+V1=out-fem-dem/simple_shear/run_one_element; V2=out-fem-dem/simple_shear/run_one_element_slow
+if [ -n "${VARIANTS:-}" ]; then
+  mkdir -p $V1 $V2
+  /usr/bin/time -f "%e" -o $V1/time nice -n 10 $FD prm/fem_dem_simple_shear.prm --output-dir $V1 \
+    --set "$S/Imperfect column=3" "$@" > $V1/log
+  /usr/bin/time -f "%e" -o $V2/time nice -n 10 $FD prm/fem_dem_simple_shear.prm --output-dir $V2 \
+    --set "$S/Imperfect column=3" --set "$S/Loading time=7.2" --set "$S/Ramp time=1.0" "$@" > $V2/log
+fi
 if [ -z "${NO_PLOT:-}" ]; then
-  /usr/bin/python3 scripts/fem_dem_simple_shear_plot.py $OUT $RES out-fem-dem/simple_shear/packing
+  /usr/bin/python3 scripts/fem_dem_simple_shear_plot.py $OUT $RES
+  for v in $V1:one_element $V2:one_element_slow; do
+    if [ -f ${v%%:*}/summary.json ]; then
+      /usr/bin/python3 scripts/fem_dem_simple_shear_plot.py ${v%%:*} $RES - fem_dem_simple_shear_${v##*:}
+    fi
+  done
 fi

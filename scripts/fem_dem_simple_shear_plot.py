@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """FEM x DEM example (c), the simple-shear shear band (seed §2.3.4): plots and numbers.
-Usage: fem_dem_simple_shear_plot.py RUN_DIR RESULTS_DIR [PACKING_DIR]
+Usage: fem_dem_simple_shear_plot.py RUN_DIR RESULTS_DIR [CONTROL_RUN_DIR or -] [PREFIX]
 Reads RUN_DIR/{shear.csv,cells.csv,summary.json}; writes RESULTS_DIR/fem_dem_simple_shear.csv (the global
 history at the cell-sample rows), fem_dem_simple_shear_profile.csv (row averages over the height at the
 sample nearest the profile strain, 12 % or the last one), fem_dem_simple_shear.png, and
@@ -9,7 +9,9 @@ fem_dem_simple_shear_numbers.json (band, rotations, cost, the pure-DEM extrapola
 Band: the rows whose porosity increase since the start exceeds half the largest row increase (and, as a
 second measure, whose mean point shear strain exceeds half way from the global shear strain to the row
 maximum); thickness = number of such rows x row height (the coarse mesh resolves the band to one row,
-9.83 mm), also in mean grain diameters of the packing.
+9.83 mm), also in mean grain diameters of the packing; and the full width at half maximum (above the median
+row) of the two row profiles, interpolated linearly between row centres (finer than a row, but the mesh
+does not resolve it). CONTROL_RUN_DIR: the same run without the imperfect cell, compared.
 Cost comparison (an extrapolation, not a run): the pure-DEM specimen of the same volume has
 N = (1 - n) V / E[pi d^3 / 6] grains (n, the size range: the packing); its cost is N grains x the DEM steps
 it needs x the DEM cost per grain-step measured in this run; the steps are taken (A) as the DEM steps per
@@ -22,7 +24,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 run, res = sys.argv[1], sys.argv[2]
-pack = sys.argv[3] if len(sys.argv) > 3 else None
+ctrl = sys.argv[3] if len(sys.argv) > 3 and sys.argv[3] != "-" else None
+pre = sys.argv[4] if len(sys.argv) > 4 else "fem_dem_simple_shear"
 PROFILE_STRAIN = 0.12
 
 def read(path):
@@ -42,12 +45,13 @@ H = hy * ny
 have = np.isfinite(s["porosity"])
 keep = ["gamma", "tau_bottom", "tau_top", "sigma_v_bottom", "mean_stress", "porosity", "coordination",
         "mechanical_coordination", "kinetic_over_work", "dem_steps", "wall_s"]
-with open(os.path.join(res, "fem_dem_simple_shear.csv"), "w") as f:
+with open(os.path.join(res, pre + ".csv"), "w") as f:
     f.write(",".join(keep) + "\n")
     for i in np.nonzero(have)[0]:
         f.write(",".join("%.8g" % s[k][i] for k in keep) + "\n")
 
 steps = np.unique(c["step"])
+imp_rows = ",".join(str(int(r)) for r in np.unique(c["row"][c["slot"] == 1])) or "none"
 def at_step(st):
     sel = c["step"] == st
     return {k: v[sel] for k, v in c.items()}
@@ -65,7 +69,16 @@ band_n = dn > 0.5 * dn.max() if dn.max() > 0 else np.zeros(ny, bool)
 thr_g = gam_p + 0.5 * (gx_p.max() - gam_p)
 band_g = gx_p > thr_g
 y = (np.arange(ny) + 0.5) * hy
-with open(os.path.join(res, "fem_dem_simple_shear_profile.csv"), "w") as f:
+def fwhm(v):
+    b, k = np.median(v), int(np.argmax(v))
+    h = b + 0.5 * (v[k] - b)
+    lo, hi = k, k
+    while lo > 0 and v[lo - 1] > h: lo -= 1
+    while hi < ny - 1 and v[hi + 1] > h: hi += 1
+    ylo = y[lo] - 0.5 * hy if lo == 0 else y[lo - 1] + (h - v[lo - 1]) / (v[lo] - v[lo - 1]) * hy
+    yhi = y[hi] + 0.5 * hy if hi == ny - 1 else y[hi] + (v[hi] - h) / (v[hi] - v[hi + 1]) * hy
+    return float(yhi - ylo), float(ylo), float(yhi)
+with open(os.path.join(res, pre + "_profile.csv"), "w") as f:
     f.write("row,y_mm,porosity_start,porosity_at_profile,gamma_xy_at_profile,mean_rotation_start,"
             "mean_rotation_at_profile,in_band_porosity,in_band_shear\n")
     for r in range(ny):
@@ -73,6 +86,14 @@ with open(os.path.join(res, "fem_dem_simple_shear_profile.csv"), "w") as f:
                                                         rotp[r], band_n[r], band_g[r]))
 
 # grain diameters of the packing (uniform in diameter between d_min and d_max) for the band and the count
+# the band's history: row averages of the point shear strain and porosity at every sample
+with open(os.path.join(res, pre + "_rows.csv"), "w") as f:
+    f.write("step,gamma," + ",".join("gamma_xy_row%d" % r for r in range(1, ny + 1)) + "," +
+            ",".join("porosity_row%d" % r for r in range(1, ny + 1)) + "\n")
+    for st in steps:
+        d = at_step(st)
+        f.write("%d,%.6f," % (st, g_of[st]) + ",".join("%.6f" % v for v in rows_avg(d, "gamma_xy")) + "," +
+                ",".join("%.6f" % v for v in rows_avg(d, "porosity")) + "\n")
 d_min, d_max = 0.43e-3, 1.18e-3
 d_mean = 0.5 * (d_min + d_max)
 Ed3 = (d_max ** 4 - d_min ** 4) / (4 * (d_max - d_min))
@@ -106,13 +127,16 @@ dt_f = m["fine_time_step"]
 steps_B = PROFILE_STRAIN / gdot / dt_f
 pure_B = N_pure * steps_B * cost_per_grain_step
 num = {
-    "profile_sample_step": int(target), "profile_shear_strain": gam_p,
+    "imperfect_rows": imp_rows, "profile_sample_step": int(target), "profile_shear_strain": gam_p,
     "band_rows_porosity": [int(r) + 1 for r in np.nonzero(band_n)[0]],
     "band_rows_shear": [int(r) + 1 for r in np.nonzero(band_g)[0]],
     "band_thickness_mm_porosity": float(band_n.sum() * hy * 1e3),
     "band_thickness_mm_shear": float(band_g.sum() * hy * 1e3),
     "band_thickness_grain_diameters_porosity": float(band_n.sum() * hy / d_mean),
     "band_thickness_grain_diameters_shear": float(band_g.sum() * hy / d_mean),
+    "fwhm_porosity_increase_mm": fwhm(dn)[0] * 1e3, "fwhm_porosity_increase_band_mm": [v * 1e3 for v in fwhm(dn)[1:]],
+    "fwhm_shear_strain_mm": fwhm(gx_p)[0] * 1e3, "fwhm_shear_strain_band_mm": [v * 1e3 for v in fwhm(gx_p)[1:]],
+    "fwhm_porosity_increase_grain_diameters": fwhm(dn)[0] / d_mean, "fwhm_shear_strain_grain_diameters": fwhm(gx_p)[0] / d_mean,
     "row_height_mm": hy * 1e3, "mean_grain_diameter_mm": d_mean * 1e3,
     "max_row_shear_over_global": float(gx_p.max() / gam_p) if gam_p > 0 else float("nan"),
     "row_of_max_shear": int(np.argmax(gx_p)) + 1, "row_of_max_porosity_increase": int(np.argmax(dn)) + 1,
@@ -127,7 +151,20 @@ num = {
     "pure_dem_A_same_steps_per_strain_s": pure_A, "ratio_A": pure_A / ours_at,
     "pure_dem_B_inertial_number_steps": steps_B, "pure_dem_B_s": pure_B, "ratio_B": pure_B / ours_at,
 }
-json.dump(num, open(os.path.join(res, "fem_dem_simple_shear_numbers.json"), "w"), indent=1)
+if ctrl:
+    cc = read(os.path.join(ctrl, "cells.csv")); cs_ = read(os.path.join(ctrl, "shear.csv"))
+    cst = np.unique(cc["step"]); ct = min(cst, key=lambda st: abs(cc["gamma"][cc["step"] == st][0] - PROFILE_STRAIN))
+    dc = {k: v[cc["step"] == ct] for k, v in cc.items()}; dc0 = {k: v[cc["step"] == cst[0]] for k, v in cc.items()}
+    gc = rows_avg(dc, "gamma_xy"); dnc = rows_avg(dc, "porosity") - rows_avg(dc0, "porosity")
+    num["control"] = {"profile_shear_strain": float(dc["gamma"][0]), "row_of_max_shear": int(np.argmax(gc)) + 1,
+                      "max_row_shear_over_global": float(gc.max() / dc["gamma"][0]),
+                      "row_of_max_porosity_increase": int(np.argmax(dnc)) + 1,
+                      "row_shear_strain_profile": [float(v) for v in gc],
+                      "peak_tau_kPa": float(np.nanmax(cs_["tau_bottom"]) / 1e3),
+                      "gamma_at_peak": float(cs_["gamma"][np.nanargmax(cs_["tau_bottom"])]),
+                      "final_gamma": float(cs_["gamma"][-1]),
+                      "wall_s": json.load(open(os.path.join(ctrl, "summary.json")))["timers"]["wall_s"]}
+json.dump(num, open(os.path.join(res, pre + "_numbers.json"), "w"), indent=1)
 print(json.dumps(num, indent=1))
 
 fig, ax = plt.subplots(2, 3, figsize=(14, 8))
@@ -135,6 +172,8 @@ gp = s["gamma"] * 100
 ax[0, 0].plot(gp, s["tau_bottom"] / 1e3, label="bottom reaction / area")
 ax[0, 0].plot(gp, s["tau_top"] / 1e3, lw=0.7, label="top driver / area")
 ax[0, 0].plot(gp, s["sigma_v_bottom"] / 1e3, lw=0.7, label="vertical stress (bottom)")
+if ctrl:
+    ax[0, 0].plot(cs_["gamma"] * 100, cs_["tau_bottom"] / 1e3, "k--", lw=0.8, label="no imperfect cell (bottom)")
 ax[0, 0].set_xlabel("shear strain u_x(top)/h (%)"); ax[0, 0].set_ylabel("kPa"); ax[0, 0].legend(fontsize=8)
 ax[0, 0].set_title("shear stress (Fig. 2.10)")
 ax[0, 1].plot(gp, s["mean_stress"] / 1e3); ax[0, 1].set_xlabel("shear strain (%)")
@@ -150,9 +189,17 @@ for r in np.nonzero(band_n)[0]:
     ax[1, 0].axhspan(r * hy * 1e3, (r + 1) * hy * 1e3, color="0.9")
 ax[1, 0].set_xlabel("porosity (row average)"); ax[1, 0].set_ylabel("height (mm)"); ax[1, 0].legend(fontsize=8)
 ax[1, 0].set_title("porosity profile (Fig. 2.14a)")
-ax[1, 1].plot(gx_p * 100, y * 1e3, "o-"); ax[1, 1].axvline(gam_p * 100, color="0.5", lw=0.7)
+for k, gt in enumerate([0.005, 0.015, 0.04, PROFILE_STRAIN]):
+    st = min(steps, key=lambda x: abs(g_of[x] - gt))
+    ax[1, 1].semilogx(rows_avg(at_step(st), "gamma_xy") * 100, y * 1e3, "o-", ms=3, color="C%d" % k,
+                      label="gamma = %.1f %%" % (g_of[st] * 100))
+if ctrl:
+    ax[1, 1].semilogx(gc * 100, y * 1e3, "k^--", ms=3, label="no imperfect cell, %.1f %%" % (dc["gamma"][0] * 100))
+ax[1, 1].axhspan((int(imp_rows.split(",")[0]) - 1) * hy * 1e3 if imp_rows != "none" else 0,
+                 int(imp_rows.split(",")[0]) * hy * 1e3 if imp_rows != "none" else 0, color="0.9")
+ax[1, 1].legend(fontsize=7)
 ax[1, 1].set_xlabel("point shear strain gamma_xy, row average (%)"); ax[1, 1].set_ylabel("height (mm)")
-ax[1, 1].set_title("shear strain profile at gamma = %.1f %%" % (gam_p * 100))
+ax[1, 1].set_title("row shear strain (shaded: imperfect row %s)" % imp_rows)
 gs = np.array([g_of[st] for st in steps]) * 100
 ins, outs = [], []
 for st in steps:
@@ -162,4 +209,4 @@ ax[1, 2].plot(gs, outs, "s-", ms=3, label="cells outside")
 ax[1, 2].set_xlabel("shear strain (%)"); ax[1, 2].set_ylabel("mean |rotation| of the grains (rad)")
 ax[1, 2].legend(fontsize=8); ax[1, 2].set_title("grain rotations (Fig. 2.14b)")
 fig.tight_layout()
-fig.savefig(os.path.join(res, "fem_dem_simple_shear.png"), dpi=110)
+fig.savefig(os.path.join(res, pre + ".png"), dpi=110)
