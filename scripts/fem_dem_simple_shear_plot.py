@@ -6,9 +6,9 @@ history at the cell-sample rows), fem_dem_simple_shear_profile.csv (row averages
 sample nearest the profile strain, 12 % or the last one), fem_dem_simple_shear.png, and
 fem_dem_simple_shear_numbers.json (band, rotations, cost, the pure-DEM extrapolation) that the .md quotes.
 
-Band: the rows whose porosity increase since the start exceeds half the largest row increase (and, as a
-second measure, whose mean point shear strain exceeds half way from the global shear strain to the row
-maximum); thickness = number of such rows x row height (the coarse mesh resolves the band to one row,
+Band: the rows whose mean point shear strain exceeds half way from the global shear strain to the row
+maximum (and, as a second measure, whose porosity change since the start exceeds half the largest row
+change in magnitude: a loose imperfect layer compacts); rotations inside / outside use the first; thickness = number of such rows x row height (the coarse mesh resolves the band to one row,
 9.83 mm), also in mean grain diameters of the packing; and the full width at half maximum (above the median
 row) of the two row profiles, interpolated linearly between row centres (finer than a row, but the mesh
 does not resolve it). CONTROL_RUN_DIR: the same run without the imperfect cell, compared.
@@ -65,7 +65,8 @@ n0, npf = rows_avg(d0, "porosity"), rows_avg(dp, "porosity")
 gx_p = rows_avg(dp, "gamma_xy")
 rot0, rotp = rows_avg(d0, "mean_rotation"), rows_avg(dp, "mean_rotation")
 dn = npf - n0
-band_n = dn > 0.5 * dn.max() if dn.max() > 0 else np.zeros(ny, bool)
+adn = np.abs(dn)  # a loose imperfect layer compacts: the band's porosity may fall
+band_n = adn > 0.5 * adn.max() if adn.max() > 0 else np.zeros(ny, bool)
 thr_g = gam_p + 0.5 * (gx_p.max() - gam_p)
 band_g = gx_p > thr_g
 y = (np.arange(ny) + 0.5) * hy
@@ -102,9 +103,9 @@ V = W * H * T
 n_pack = m["porosity"]
 N_pure = (1 - n_pack) * V / (math.pi / 6 * Ed3)
 
-# rotations: cells of the band rows (porosity measure) against the others, at the profile and last sample
+# rotations: cells of the band rows (shear-strain measure) against the others, at the profile and last sample
 def rot_split(d):
-    inb = np.isin(d["row"].astype(int), np.nonzero(band_n)[0] + 1)
+    inb = np.isin(d["row"].astype(int), np.nonzero(band_g)[0] + 1)
     return float(np.mean(d["mean_rotation"][inb])) if inb.any() else float("nan"), \
            float(np.mean(d["mean_rotation"][~inb])), float(np.mean(d["max_rotation"][inb])) if inb.any() else float("nan"), \
            float(np.mean(d["max_rotation"][~inb]))
@@ -134,12 +135,12 @@ num = {
     "band_thickness_mm_shear": float(band_g.sum() * hy * 1e3),
     "band_thickness_grain_diameters_porosity": float(band_n.sum() * hy / d_mean),
     "band_thickness_grain_diameters_shear": float(band_g.sum() * hy / d_mean),
-    "fwhm_porosity_increase_mm": fwhm(dn)[0] * 1e3, "fwhm_porosity_increase_band_mm": [v * 1e3 for v in fwhm(dn)[1:]],
+    "fwhm_porosity_change_mm": fwhm(adn)[0] * 1e3, "fwhm_porosity_change_band_mm": [v * 1e3 for v in fwhm(adn)[1:]],
     "fwhm_shear_strain_mm": fwhm(gx_p)[0] * 1e3, "fwhm_shear_strain_band_mm": [v * 1e3 for v in fwhm(gx_p)[1:]],
-    "fwhm_porosity_increase_grain_diameters": fwhm(dn)[0] / d_mean, "fwhm_shear_strain_grain_diameters": fwhm(gx_p)[0] / d_mean,
+    "fwhm_porosity_change_grain_diameters": fwhm(adn)[0] / d_mean, "fwhm_shear_strain_grain_diameters": fwhm(gx_p)[0] / d_mean,
     "row_height_mm": hy * 1e3, "mean_grain_diameter_mm": d_mean * 1e3,
     "max_row_shear_over_global": float(gx_p.max() / gam_p) if gam_p > 0 else float("nan"),
-    "row_of_max_shear": int(np.argmax(gx_p)) + 1, "row_of_max_porosity_increase": int(np.argmax(dn)) + 1,
+    "row_of_max_shear": int(np.argmax(gx_p)) + 1, "row_of_max_porosity_change": int(np.argmax(adn)) + 1, "porosity_change_of_that_row": float(dn[np.argmax(adn)]),
     "rotation_mean_in_out_at_profile": rot_split(dp)[:2], "rotation_max_in_out_at_profile": rot_split(dp)[2:],
     "rotation_mean_in_out_last": rot_split(dl)[:2], "rotation_mean_start": float(np.mean(d0["mean_rotation"])),
     "peak_tau_kPa": float(np.nanmax(s["tau_bottom"]) / 1e3), "gamma_at_peak": float(s["gamma"][np.nanargmax(s["tau_bottom"])]),
@@ -164,6 +165,21 @@ if ctrl:
                       "gamma_at_peak": float(cs_["gamma"][np.nanargmax(cs_["tau_bottom"])]),
                       "final_gamma": float(cs_["gamma"][-1]),
                       "wall_s": json.load(open(os.path.join(ctrl, "summary.json")))["timers"]["wall_s"]}
+# quasi-staticity per strain window: top driver against bottom reaction, vertical stress, kinetic energy
+win = {}
+for lo, hi in [(0.005, 0.03), (0.03, 0.06), (0.06, 1.0)]:
+    sel = (s["gamma"] >= lo) & (s["gamma"] < hi)
+    if sel.sum() < 3:
+        continue
+    tb, tt, sv = s["tau_bottom"][sel], s["tau_top"][sel], s["sigma_v_bottom"][sel]
+    win["%g-%g" % (lo, min(hi, gam_end))] = {
+        "tau_bottom_mean_kPa": float(tb.mean() / 1e3), "tau_bottom_std_kPa": float(tb.std() / 1e3),
+        "top_minus_bottom_mean_rel": float((tt - tb).mean() / tb.mean()),
+        "top_minus_bottom_rms_rel": float(np.sqrt(((tt - tb) ** 2).mean()) / tb.mean()),
+        "sigma_v_mean_kPa": float(sv.mean() / 1e3), "sigma_v_std_kPa": float(sv.std() / 1e3),
+        "mean_stress_mean_kPa": float(s["mean_stress"][sel].mean() / 1e3),
+        "kinetic_over_work_max": float(np.nanmax(s["kinetic_over_work"][sel]))}
+num["windows"] = win
 json.dump(num, open(os.path.join(res, pre + "_numbers.json"), "w"), indent=1)
 print(json.dumps(num, indent=1))
 
@@ -185,7 +201,7 @@ ax[0, 2].set_xlabel("shear strain (%)"); ax[0, 2].set_ylabel("porosity (mean of 
 ax2.set_ylabel("coordination number", color="C1"); ax[0, 2].set_title("porosity, coordination (Figs. 2.12-2.13)")
 ax[1, 0].plot(n0, y * 1e3, "o-", label="start")
 ax[1, 0].plot(npf, y * 1e3, "s-", label="gamma = %.1f %%" % (gam_p * 100))
-for r in np.nonzero(band_n)[0]:
+for r in np.nonzero(band_g)[0]:
     ax[1, 0].axhspan(r * hy * 1e3, (r + 1) * hy * 1e3, color="0.9")
 ax[1, 0].set_xlabel("porosity (row average)"); ax[1, 0].set_ylabel("height (mm)"); ax[1, 0].legend(fontsize=8)
 ax[1, 0].set_title("porosity profile (Fig. 2.14a)")
