@@ -21,20 +21,23 @@ if [ -z "${NO_RUN:-}" ]; then
   /usr/bin/time -f "%e" -o $OUT/time nice -n 10 $FD prm/fem_dem_simple_shear.prm --output-dir $OUT "$@" > $OUT/log
 fi
 # VARIANTS=1: the imperfect cell in one element only (row 9, column 3), at the prm's loading rate, and at
-# half of it to 6 % (the same 3600 steps, the velocity ramp over 1 s instead of 0.5 s)
+# half of it to 6 % and a third of it to 4 % (the same 3600 steps, the velocity ramp over 1 s instead of 0.5 s)
 S="Scene/Fem dem simple shear"
 V1=out-fem-dem/simple_shear/run_one_element; V2=out-fem-dem/simple_shear/run_one_element_slow
+V3=out-fem-dem/simple_shear/run_one_element_third
 if [ -n "${VARIANTS:-}" ]; then
-  mkdir -p $V1 $V2
+  mkdir -p $V1 $V2 $V3
   /usr/bin/time -f "%e" -o $V1/time nice -n 10 $FD prm/fem_dem_simple_shear.prm --output-dir $V1 \
     --set "$S/Imperfect column=3" "$@" > $V1/log
   /usr/bin/time -f "%e" -o $V2/time nice -n 10 $FD prm/fem_dem_simple_shear.prm --output-dir $V2 \
     --set "$S/Imperfect column=3" --set "$S/Final shear strain=0.06" --set "$S/Ramp time=1.0" "$@" > $V2/log
+  /usr/bin/time -f "%e" -o $V3/time nice -n 10 $FD prm/fem_dem_simple_shear.prm --output-dir $V3 \
+    --set "$S/Imperfect column=3" --set "$S/Final shear strain=0.04" --set "$S/Ramp time=1.0" "$@" > $V3/log
 fi
 if [ -z "${NO_PLOT:-}" ]; then
   /usr/bin/python3 scripts/fem_dem_simple_shear_plot.py $OUT $RES
   cp $OUT/summary.json $RES/fem_dem_simple_shear_summary.json
-  for v in $V1:one_element $V2:one_element_slow; do
+  for v in $V1:one_element $V2:one_element_slow $V3:one_element_third; do
     if [ -f ${v%%:*}/summary.json ]; then
       /usr/bin/python3 scripts/fem_dem_simple_shear_plot.py ${v%%:*} $RES - fem_dem_simple_shear_${v##*:}
       cp ${v%%:*}/summary.json $RES/fem_dem_simple_shear_${v##*:}_summary.json
