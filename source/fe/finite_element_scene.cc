@@ -122,6 +122,14 @@ namespace fracas
       prm.leave_subsection();
       prm.leave_subsection();
       r.integrator->check(*r.problem, *r.scene);
+      // Hinged plates are multi-point constraints of the quasi-static Newton path only; refuse
+      // any other integrator here, before the output directory is made.
+      if (!r.problem->hinged_plates.empty() && r.integrator_name != "quasi-static newton")
+        throw InputError("Boundary conditions/Hinged plate",
+                         "hinged plates are applied by the quasi-static newton integrator only (the "
+                         "explicit and dynamic-relaxation paths of '" + r.integrator_name +
+                           "' do not impose multi-point constraints); use Fixed / Prescribed "
+                           "displacement here");
     }
 
     template <int d>

@@ -121,16 +121,16 @@ if rc == 0:
 rc, so, se, out = run(PRM, HINGED + ["Time integrator/Model name=explicit central difference",
                                      "Time integrator/Explicit central difference/End time=1e-6",
                                      "Output/VTU frames=0"], out=os.path.join(SCRATCH, "hinged_explicit"))
-check(rc == 2 and "Hinged plate" in so + se and "quasi-static newton" in so + se,
-      "explicit integrator refused with exit 2 naming the parameter (rc=%d): %s"
+check(rc == 2 and "Hinged plate" in so + se and "quasi-static newton" in so + se and not os.path.exists(out),
+      "explicit integrator refused with exit 2 naming the parameter, nothing written (rc=%d): %s"
       % (rc, (so + se).strip().splitlines()[-1][:200] if (so + se).strip() else ""))
 rc, so, se, out = run(PRM, ["Boundary conditions/Hinged plate=load: y = -1e-5",
                             "Boundary conditions/Prescribed displacement=load: y = -1e-5"] + ONE_STEP,
                       out=os.path.join(SCRATCH, "hinged_conflict"))
-check(rc == 2 and "Hinged plate" in so + se and "load" in so + se,
-      "a hinged boundary that is also prescribed is refused (rc=%d)" % rc)
+check(rc == 2 and "Hinged plate" in so + se and "load" in so + se and not os.path.exists(out),
+      "a hinged boundary that is also prescribed is refused, nothing written (rc=%d)" % rc)
 if shutil.which("mpirun"):
     rc, so, se, out = run(PRM, HINGED + ONE_STEP, ranks=2, out=os.path.join(SCRATCH, "hinged_mpi"))
-    check(rc == 2 and "Hinged plate" in so + se and "one MPI rank" in so + se,
-          "two MPI ranks refused with exit 2 naming the parameter (rc=%d)" % rc)
+    check(rc == 2 and "Hinged plate" in so + se and "one MPI rank" in so + se and not os.path.exists(out),
+          "two MPI ranks refused with exit 2 naming the parameter, nothing written (rc=%d)" % rc)
 finish()
