@@ -114,6 +114,14 @@ namespace fracas
     // Staggered nonlocal operator (seed eqs. 4.41-4.45), only if the material asks for it.
     nonlocal.reset();
     const NonlocalRequest request = material->nonlocal_request();
+    nonlocal_current_increment    = request.enabled && request.current_strain_increment;
+    nonlocal_request_field        = request.field;
+    if (nonlocal_current_increment)
+      require(!material->finite_strain() && request.field.size() == dim * (dim + 1) / 2,
+              "Finite elements/Kinematics",
+              "the nonlocal strain increment is averaged on the small-strain path only (the "
+              "corotational frame would average increments of different frames); use Kinematics "
+              "= small strain with it");
     if (request.enabled)
       {
         const QGauss<dim>                  gauss(2);
@@ -693,6 +701,37 @@ namespace fracas
   }
 
   template <int dim>
+  void SolidProblem<dim>::write_current_strain_increments(const VectorType &u, const VectorType &u_old)
+  {
+    // Ch. 2, eq. 2.58: the strain increment is kinematic, so every point's increment of this
+    // step is known before any stress is evaluated; it is written into the field slots that the
+    // nonlocal pre-pass reads (the material writes the same values into its state).
+    const unsigned int                      nd = fe.n_dofs_per_cell();
+    static thread_local MaterialInputs<dim> in;
+    in.resize(n_q);
+    std::vector<double> ul(nd), uo(nd);
+    for (CellCache &c : cells)
+      {
+        if (c.eroded)
+          continue;
+        for (unsigned int i = 0; i < nd; ++i)
+          {
+            ul[i] = u(c.dofs[i]);
+            uo[i] = u_old(c.dofs[i]);
+          }
+        small_strain_inputs(c, ul, uo, in);
+        for (unsigned int q = 0; q < n_q; ++q)
+          {
+            auto        &committed = c.points[q]->committed;
+            unsigned int k         = 0;
+            for (unsigned int i = 0; i < dim; ++i)
+              for (unsigned int j = i; j < dim; ++j, ++k)
+                committed[nonlocal_request_field[k]] = in.strain_increment[q][i][j];
+          }
+      }
+  }
+
+  template <int dim>
   ForceTotals SolidProblem<dim>::internal_force(const VectorType &u, const VectorType &u_old,
                                                 VectorType &f, const double time,
                                                 const double time_step)
@@ -707,6 +746,8 @@ namespace fracas
     if (nonlocal) // staggered nonlocal pre-pass: neighbours' converged values (eq. 4.45)
       {
         TimerOutput::Scope t(timer, "nonlocal pre-pass");
+        if (nonlocal_current_increment)
+          write_current_strain_increments(u, u_old);
         nonlocal->update();
       }
     ForceTotals                  totals;

@@ -66,9 +66,10 @@ namespace fracas
 
   template <int dim>
   StaggeredNonlocal<dim>::StaggeredNonlocal(MPI_Comm comm, const std::vector<dealii::Point<dim>> &x,
-                                            const double R)
+                                            const double R, const double gaussian_length)
     : comm(comm)
     , R(R)
+    , gaussian_length(gaussian_length)
     , n_local(x.size())
   {
     if (!(R > 0.) || !std::isfinite(R))
@@ -252,7 +253,9 @@ namespace fracas
                 if (r >= R)
                   continue;
                 const double q = 1. - r * r / (R * R); // eq. 4.41, as damage::bell_weight
-                const double a = q * q;
+                const double a = gaussian_length > 0. ?
+                                   std::exp(-r * r / (gaussian_length * gaussian_length)) :
+                                   q * q;
                 sum += a;
                 if (j == i)
                   w_self = a;
@@ -425,7 +428,7 @@ namespace fracas
                                               const std::vector<dealii::Point<dim>> &positions,
                                               std::vector<std::vector<double> *> committed,
                                               const NonlocalRequest &request)
-    : nonlocal(comm, positions, request.radius)
+    : nonlocal(comm, positions, request.radius, request.gaussian_length)
     , committed(std::move(committed))
     , request(request)
   {

@@ -303,6 +303,11 @@ namespace fracas
         marks their dofs for the reactions and the pin in table (setup_constraints). */
     void setup_hinged_plates(std::vector<Constraint> &table,
                              std::map<std::string, std::map<unsigned int, unsigned int>> &reaction_dofs);
+    /** The current strain increments into the nonlocal field slots (NonlocalRequest::
+        current_strain_increment, Ch. 2 eq. 2.58). */
+    void write_current_strain_increments(const VectorType &u, const VectorType &u_old);
+    bool                      nonlocal_current_increment = false;
+    std::vector<unsigned int> nonlocal_request_field;
     void setup_traction();
     void setup_probes(const MeshScene<dim> &scene);
     void compute_mass_and_time_step();

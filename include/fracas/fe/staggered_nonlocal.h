@@ -5,7 +5,8 @@
 // the strain increment).
 //
 // For a point I with neighbourhood N(I) = {J : |x_I - x_J| < R} (I itself included, eq. 4.43):
-//   alpha*_IJ = alpha(r_IJ) / sum_{K in N(I)} alpha(r_IK),   alpha: bell kernel (eq. 4.41)
+//   alpha*_IJ = alpha(r_IJ) / sum_{K in N(I)} alpha(r_IK),   alpha: bell kernel (eq. 4.41), or
+// optionally a Gaussian exp(-r^2 / l^2) cut off at R (whose weight matrix is positive definite)
 // normalized over the points that exist (eq. 4.42), which handles boundaries, and
 //   <f>_I = alpha*_II f_I(current) + sum_{J != I} alpha*_IJ  _n f_J        (eqs. 4.44-4.45)
 // with the neighbours' values from the last converged step. The operator computes the
@@ -40,7 +41,8 @@ namespace fracas
   {
   public:
     /** positions: the locally owned points (each rank its own). Collective over comm. */
-    StaggeredNonlocal(MPI_Comm comm, const std::vector<dealii::Point<dim>> &positions, double R);
+    StaggeredNonlocal(MPI_Comm comm, const std::vector<dealii::Point<dim>> &positions, double R,
+                      double gaussian_length = 0.);
 
     unsigned int n_owned() const { return n_local; }
     unsigned int n_ghosts() const { return ghost_positions.size(); }
@@ -74,6 +76,7 @@ namespace fracas
   private:
     MPI_Comm                           comm;
     double                             R;
+    double                             gaussian_length = 0.; // 0: bell kernel (eq. 4.41)
     unsigned int                       n_local = 0;
     std::vector<dealii::Point<dim>>    ghost_positions;
     // Exchange pattern: per neighbour rank, the owned points sent / ghosts received (contiguous).

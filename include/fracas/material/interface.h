@@ -47,6 +47,13 @@ namespace fracas
     std::vector<unsigned int> field;        ///< state indices averaged over the neighbours
     unsigned int              self_weight = 0; ///< state index receiving alpha*_II
     unsigned int              share       = 0; ///< first of field.size() state indices receiving the shares
+    /** Ch. 2 (eq. 2.58): the field is the small-strain increment of the current step, which the
+        solver computes at every point and writes into the field slots before the pre-pass, so
+        the neighbours' values are those of the current step (not of the last converged one). */
+    bool current_strain_increment = false;
+    /** 0: the bell kernel of eq. 4.41. > 0: a Gaussian exp(-r^2 / l^2) with this l, cut off at
+        R (positive definite weights; the bell kernel's are not, see nonlocal_strain_increment.h). */
+    double gaussian_length = 0.;
   };
 
   template <int dim>
