@@ -28,7 +28,7 @@
 // R = 5 mm; the kernel's Fourier transform dips to -0.041 of its value at 0), so the averaged
 // strain W eps has negative-stiffness modes, and the wave bar grows at any time step (numerical
 // failure at step 71). `Kernel = gaussian` (the default) uses exp(-r^2 / l^2), l = R / 3, cut off
-// at R: its W has eigenvalues >= 0.023 there. For the softening strains of Ch. 4 the bell kernel
+// at R: its W has eigenvalues >= 0.023 there (scripts/nonlocal_kernel_spectrum.py). For the softening strains of Ch. 4 the bell kernel
 // stays (there the average feeds a damage law, not the stiffness directly).
 // Kinematics = corotational is refused with it: the corotational decorator would average
 // increments of different frames (Box 2.1 averages the global increment, then rotates it).
