@@ -48,11 +48,11 @@ namespace fracas
                                std::to_string(c.non_orthotropy) +
                                " of its largest entry > 1e-3); orthotropic damage cannot use it");
           const EngineeringConstants &e = r->constants;
-          c.E  = {e.E[0], e.E[1], e.E[2]};
-          c.nu = {e.nu[0][1], e.nu[0][2], e.nu[1][2]};
+          c.E  = {{e.E[0], e.E[1], e.E[2]}};
+          c.nu = {{e.nu[0][1], e.nu[0][2], e.nu[1][2]}};
           // 2D homogenizes no out-of-plane shear; a plane problem never uses G23, G13, so G12
           // stands in for them (it keeps the 3D stiffness positive definite).
-          c.G = {std::isfinite(e.G23) ? e.G23 : e.G12, std::isfinite(e.G13) ? e.G13 : e.G12, e.G12};
+          c.G = {{std::isfinite(e.G23) ? e.G23 : e.G12, std::isfinite(e.G13) ? e.G13 : e.G12, e.G12}};
           std::ostringstream s;
           s << "unit cell (" << dim << "D periodic homogenization, " << r->n_cells << " cells, "
             << r->n_dofs << " dofs): E = " << c.E[0] << ", " << c.E[1] << ", " << c.E[2]
