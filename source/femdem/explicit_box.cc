@@ -1,7 +1,10 @@
 // Shared pieces of the explicit FEM x DEM scenes (see include/fracas/femdem/explicit_box.h).
 #include <deal.II/base/mpi.h>
+#include <deal.II/grid/grid_generator.h>
 
 #include <fracas/femdem/explicit_box.h>
+#include <fracas/material/corotational.h>
+#include <fracas/material/nonlocal_strain_increment.h>
 
 #include <algorithm>
 #include <cmath>
@@ -10,6 +13,30 @@
 
 namespace fracas::femdem
 {
+  BlockMesh::BlockMesh(const double W, const double H, const double T, const unsigned nx, const unsigned ny)
+    : W(W), H(H), T(T), nx(nx), ny(ny)
+  {}
+
+  void BlockMesh::create_mesh(dealii::parallel::distributed::Triangulation<3> &tria) const
+  {
+    dealii::GridGenerator::subdivided_hyper_rectangle(tria, {nx, ny, 1u}, dealii::Point<3>(0, 0, 0),
+                                                      dealii::Point<3>(W, H, T), true);
+  }
+
+  std::map<std::string, dealii::types::boundary_id> BlockMesh::boundary_names() const
+  {
+    return {{"x_min", 0}, {"x_max", 1}, {"y_min", 2}, {"y_max", 3}, {"z_min", 4}, {"z_max", 5}};
+  }
+
+  double ramped_displacement(const double t, const double v0, const double t_r)
+  {
+    if (t_r <= 0.)
+      return v0 * t;
+    if (t < t_r)
+      return v0 * (0.5 * t - t_r / (2. * M_PI) * std::sin(M_PI * t / t_r));
+    return v0 * (t - 0.5 * t_r);
+  }
+
   NodeGroups::NodeGroups(const unsigned n_groups, const unsigned members_per_group, const std::vector<unsigned> &group,
                          const std::vector<unsigned> &member, MPI_Comm comm)
     : ng(n_groups), nm(members_per_group), grp(group), slot(group.size()), comm(comm), all(n_groups * members_per_group, 0.)
@@ -44,9 +71,26 @@ namespace fracas::femdem
       owned[i] = values[grp[i]];
   }
 
+  const rve::RveDriven<3> *rve_driven(const Material<3> &m)
+  {
+    const Material<3> *x = &m;
+    for (unsigned depth = 0; depth < 4 && x; ++depth) // a decorator of a decorator is refused at parse time
+      {
+        if (auto *rd = dynamic_cast<const rve::RveDriven<3> *>(x))
+          return rd;
+        if (auto *nl = dynamic_cast<const NonlocalStrainIncrement<3> *>(x))
+          x = &nl->base_model();
+        else if (auto *co = dynamic_cast<const Corotational<3> *>(x))
+          x = &co->base_model();
+        else
+          return nullptr;
+      }
+    return nullptr;
+  }
+
   const rve::RveDriven<3> *rve_driven(const SolidProblem<3> &P)
   {
-    return dynamic_cast<const rve::RveDriven<3> *>(P.material.get());
+    return P.material ? rve_driven(*P.material) : nullptr;
   }
 
   std::vector<const DemRVE<3> *> dem_rves(const rve::RveDriven<3> *rd)

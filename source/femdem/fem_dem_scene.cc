@@ -5,6 +5,7 @@
 #include <fracas/femdem/dem_rve.h>
 #include <fracas/femdem/fem_dem_scene.h>
 #include <fracas/femdem/quasi_static_box.h>
+#include <fracas/femdem/rve_lookup.h>
 #include <fracas/rve/rve_driven.h>
 
 #include <chrono>
@@ -110,7 +111,7 @@ namespace fracas::femdem
     mc.dim = 3;
     mat->initialize(mc); // builds the packing, the probes (once per distinct cell)
     const double prep_seconds = std::chrono::duration<double>(clock::now() - t0).count();
-    const auto *rd = dynamic_cast<const rve::RveDriven<3> *>(mat.get());
+    const auto *rd = rve_driven(*mat);
     require(criterion == "none" || rd, where + "Adaptive criterion", "needs the rve-driven material");
     require(criterion == "none" || target_slot <= rve::RveDriven<3>::max_slots, where + "Adaptive target RVE", "bad slot");
 

@@ -22,38 +22,6 @@ namespace fracas::femdem
   {
     const std::string where = "Scene/Fem dem simple shear/";
 
-    /** nx x ny x 1 hexes on [0, W] x [0, H] x [0, T], faces named x_min ... z_max (colorized). */
-    class BlockMesh : public MeshScene<3>
-    {
-    public:
-      BlockMesh(const double W, const double H, const double T, const unsigned nx, const unsigned ny)
-        : W(W), H(H), T(T), nx(nx), ny(ny)
-      {}
-      void parse_parameters(dealii::ParameterHandler &) override {}
-      void create_mesh(dealii::parallel::distributed::Triangulation<3> &tria) const override
-      {
-        dealii::GridGenerator::subdivided_hyper_rectangle(tria, {nx, ny, 1u}, dealii::Point<3>(0, 0, 0),
-                                                          dealii::Point<3>(W, H, T), true);
-      }
-      std::map<std::string, dealii::types::boundary_id> boundary_names() const override
-      {
-        return {{"x_min", 0}, {"x_max", 1}, {"y_min", 2}, {"y_max", 3}, {"z_min", 4}, {"z_max", 5}};
-      }
-
-    private:
-      double   W, H, T;
-      unsigned nx, ny;
-    };
-
-    /** Top displacement: velocity ramped by a half cosine over t_r to v0, then constant. */
-    double top_displacement(const double t, const double v0, const double t_r)
-    {
-      if (t_r <= 0.)
-        return v0 * t;
-      if (t < t_r)
-        return v0 * (0.5 * t - t_r / (2. * M_PI) * std::sin(M_PI * t / t_r));
-      return v0 * (t - 0.5 * t_r);
-    }
   } // namespace
 
   FemDemSimpleShearScene::FemDemSimpleShearScene()  = default;
@@ -334,8 +302,8 @@ namespace fracas::femdem
     for (unsigned long n = 0; n <= n_steps; ++n)
       {
         const double t      = n * dt;
-        const double u_now  = top_displacement(t, v0, ramp_time);
-        const double u_next = top_displacement(t + dt, v0, ramp_time);
+        const double u_now  = ramped_displacement(t, v0, ramp_time);
+        const double u_next = ramped_displacement(t + dt, v0, ramp_time);
         // f_ext - f_int per group (f_int assembled by SolidProblem at u_n, hourglass forces included)
         nodes.sum(f_int.begin(), F);
         for (auto &f : F)

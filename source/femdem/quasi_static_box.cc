@@ -1,6 +1,7 @@
 // Quasi-static structured-box FE problem with one-point hexes (see quasi_static_box.h).
 #include <fracas/core/input_error.h>
 #include <fracas/femdem/quasi_static_box.h>
+#include <fracas/femdem/rve_lookup.h>
 #include <fracas/rve/rve_driven.h>
 
 #include <cmath>
@@ -382,7 +383,7 @@ namespace fracas::femdem
     put_vec(o, u_c.data(), u_c.size());
     put_vec(o, F.data(), F.size());
     put_vec(o, Jinv.data(), Jinv.size());
-    const auto *rd = dynamic_cast<const rve::RveDriven<3> *>(&material);
+    const auto *rd = rve_driven(material);
     for (unsigned e = 0; e < n_el; ++e)
       {
         put_vec(o, q_committed[e].data(), q_committed[e].size());
@@ -416,7 +417,7 @@ namespace fracas::femdem
     u    = u_c;
     F    = Eigen::Map<Eigen::VectorXd>(Fv.data(), n_dof);
     Jinv = Eigen::Map<Eigen::MatrixXd>(Jv.data(), Jinv.rows(), Jinv.cols());
-    const auto *rd = dynamic_cast<const rve::RveDriven<3> *>(&material);
+    const auto *rd = rve_driven(material);
     for (unsigned e = 0; e < n_el; ++e)
       {
         q_committed[e] = get_vec(in);

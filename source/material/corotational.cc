@@ -2,6 +2,7 @@
 // include/fracas/material/corotational.h.
 #include <fracas/core/input_error.h>
 #include <fracas/material/corotational.h>
+#include <fracas/material/decorator_base.h>
 
 #include <algorithm>
 #include <string>
@@ -41,15 +42,7 @@ namespace fracas
     const std::string name = prm.get("Base model");
     const double      jmin = prm.get_double("Minimum Jacobian");
     require(name != "corotational", p + "Base model", "cannot wrap itself");
-    require(MaterialRegistry<dim>::instance().has(name), p + "Base model",
-            "no material named '" + name + "'; known: " + MaterialRegistry<dim>::instance().selection());
-    auto m = MaterialRegistry<dim>::instance().create(name, p + "Base model");
-    // The base model's parameters are in its own subsection, a sibling of this one.
-    prm.leave_subsection();
-    prm.enter_subsection(MaterialRegistry<dim>::subsection_name(name));
-    m->parse_parameters(prm);
-    prm.leave_subsection();
-    prm.enter_subsection("Corotational");
+    auto m = create_base_material<dim>(prm, "Corotational", name, p + "Base model");
     set_base(std::move(m), name, jmin);
   }
 

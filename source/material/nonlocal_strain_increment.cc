@@ -1,6 +1,7 @@
 // The nonlocal strain-increment decorator (seed eqs. 2.58-2.59); see
 // include/fracas/material/nonlocal_strain_increment.h.
 #include <fracas/core/input_error.h>
+#include <fracas/material/decorator_base.h>
 #include <fracas/material/nonlocal_strain_increment.h>
 
 #include <cmath>
@@ -25,6 +26,13 @@ namespace fracas
                       "negative eigenvalues (about -0.04 on a uniform 1D row), so the averaged "
                       "strain has negative-stiffness modes and an undamped explicit run grows "
                       "(a wave bar: numerical failure after ~70 steps).");
+    prm.declare_entry("Gaussian length", "0", Patterns::Double(0.),
+                      "l (m) of the gaussian kernel exp(-r^2 / l^2), cut off at R; 0: l = R / 3 "
+                      "(the default). A longer l averages more on meshes whose point spacing is not "
+                      "well below R (l = R / 3 gives a neighbour at r = 0.75 R the weight 0.006); "
+                      "at most R (the cut kernel's weights lose positive definiteness as l grows: "
+                      "scripts/fem_dem_biaxial.py prints their smallest eigenvalue on its meshes). "
+                      "Only with Kernel = gaussian.");
     prm.declare_entry("Nonlocal radius", "0", Patterns::Double(0.),
                       "R (m) of the bell kernel (eqs. 2.59, 4.41): the strain increments of the "
                       "quadrature points within R are averaged (the seed's 2R = 13.5 mm biaxial "
@@ -44,13 +52,11 @@ namespace fracas
     require(MaterialRegistry<dim>::instance().has(name), p + "Base model",
             "no material named '" + name + "'; known: " + MaterialRegistry<dim>::instance().selection());
     require(R > 0. && std::isfinite(R), p + "Nonlocal radius", "must be positive");
-    auto m = MaterialRegistry<dim>::instance().create(name, p + "Base model");
-    // The base model's parameters are in its own subsection, a sibling of this one.
-    prm.leave_subsection();
-    prm.enter_subsection(MaterialRegistry<dim>::subsection_name(name));
-    m->parse_parameters(prm);
-    prm.leave_subsection();
-    prm.enter_subsection("Nonlocal strain increment");
+    const double l = prm.get_double("Gaussian length");
+    require(l <= R, p + "Gaussian length", "must not exceed the Nonlocal radius (0: R / 3)");
+    require(l == 0. || gaussian, p + "Gaussian length", "only with Kernel = gaussian (leave it 0 for bell)");
+    gaussian_length = l > 0. ? l : R / 3.;
+    auto m = create_base_material<dim>(prm, "Nonlocal strain increment", name, p + "Base model");
     require(!m->nonlocal_request().enabled, p + "Base model",
             "'" + name + "' already uses the staggered nonlocal operator (its own Regularization); "
             "one nonlocal field per run");
@@ -119,7 +125,7 @@ namespace fracas
     r.self_weight = self_weight_index();
     r.share       = share_index();
     r.current_strain_increment = true; // the solver writes this step's increments first
-    r.gaussian_length          = gaussian ? radius / 3. : 0.;
+    r.gaussian_length          = gaussian ? (gaussian_length > 0. ? gaussian_length : radius / 3.) : 0.;
     return r;
   }
 

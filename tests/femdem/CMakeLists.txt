@@ -13,3 +13,5 @@ add_test(NAME femdem_rod_ranks
 set_tests_properties(femdem_rod_ranks PROPERTIES LABELS "mpi;fast")
 # The simple-shear shear band (seed §2.3.4) on a tiny block: periodic ties, p0 held, reactions, imperfect cell.
 fracas_add_unit_test(femdem_simple_shear simple_shear.cc LIBS fracas_femdem)
+# The nonlocal strain-increment decorator around rve-driven in an explicit FEM x DEM box (seed eq. 2.58).
+fracas_add_unit_test(femdem_nonlocal_box nonlocal_box.cc LIBS fracas_femdem)

@@ -16,7 +16,9 @@
 #include <fracas/core/json.h>
 #include <fracas/dem/unit_cell.h>
 #include <fracas/fe/solid_problem.h>
+#include <fracas/scene/mesh_scene.h>
 #include <fracas/femdem/dem_rve.h>
+#include <fracas/femdem/rve_lookup.h>
 #include <fracas/rve/rve_driven.h>
 
 #include <mpi.h>
@@ -25,6 +27,24 @@
 
 namespace fracas::femdem
 {
+  /** nx x ny x 1 hexes on [0, W] x [0, H] x [0, T], faces named x_min ... z_max (colorized): the
+      block of the simple-shear and the biaxial scenes. */
+  class BlockMesh : public MeshScene<3>
+  {
+  public:
+    BlockMesh(double W, double H, double T, unsigned nx, unsigned ny);
+    void parse_parameters(dealii::ParameterHandler &) override {}
+    void create_mesh(dealii::parallel::distributed::Triangulation<3> &tria) const override;
+    std::map<std::string, dealii::types::boundary_id> boundary_names() const override;
+
+  private:
+    double   W, H, T;
+    unsigned nx, ny;
+  };
+
+  /** A prescribed displacement whose velocity rises by a half cosine over t_r to v0, then stays. */
+  double ramped_displacement(double t, double v0, double t_r);
+
   class NodeGroups
   {
   public:
@@ -45,7 +65,7 @@ namespace fracas::femdem
     mutable std::vector<double> all;
   };
 
-  /** The rve-driven material of P (nullptr if another material). */
+  /** The rve-driven material of P, looking through the decorators (nullptr if another material). */
   const rve::RveDriven<3> *rve_driven(const SolidProblem<3> &P);
   /** The DEM RVEs among its slots. */
   std::vector<const DemRVE<3> *> dem_rves(const rve::RveDriven<3> *rd);

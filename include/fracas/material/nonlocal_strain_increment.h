@@ -27,8 +27,8 @@
 // weight matrix W has negative eigenvalues (-0.040 on the wave bar's points, h = 2.5 mm,
 // R = 5 mm; the kernel's Fourier transform dips to -0.041 of its value at 0), so the averaged
 // strain W eps has negative-stiffness modes, and the wave bar grows at any time step (numerical
-// failure at step 71). `Kernel = gaussian` (the default) uses exp(-r^2 / l^2), l = R / 3, cut off
-// at R: its W has eigenvalues >= 0.023 there (scripts/nonlocal_kernel_spectrum.py). For the softening strains of Ch. 4 the bell kernel
+// failure at step 71). `Kernel = gaussian` (the default) uses exp(-r^2 / l^2), l = R / 3 (or the
+// `Gaussian length`), cut off at R: its W has eigenvalues >= 0.023 there (scripts/nonlocal_kernel_spectrum.py). For the softening strains of Ch. 4 the bell kernel
 // stays (there the average feeds a damage law, not the stiffness directly).
 // Kinematics = corotational is refused with it: the corotational decorator would average
 // increments of different frames (Box 2.1 averages the global increment, then rotates it).
@@ -85,6 +85,7 @@ namespace fracas
     std::string                    base_name;
     double                         radius = 0.;
     bool                           gaussian = true; // Kernel = gaussian (l = R / 3), else bell
+    double                         gaussian_length = 0.; // Gaussian length (0 before parsing: R / 3)
     unsigned int                   n_base = 0;
   };
 } // namespace fracas
