@@ -15,3 +15,5 @@ set_tests_properties(femdem_rod_ranks PROPERTIES LABELS "mpi;fast")
 fracas_add_unit_test(femdem_simple_shear simple_shear.cc LIBS fracas_femdem)
 # The nonlocal strain-increment decorator around rve-driven in an explicit FEM x DEM box (seed eq. 2.58).
 fracas_add_unit_test(femdem_nonlocal_box nonlocal_box.cc LIBS fracas_femdem)
+# The plane-strain biaxial scene (seed §2.3.5) on tiny blocks: plane strain, confinement held, reactions, bad input.
+fracas_add_unit_test(femdem_biaxial biaxial.cc LIBS fracas_femdem)

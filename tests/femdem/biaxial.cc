@@ -1,0 +1,293 @@
+// The plane-strain biaxial scene (seed §2.3.5) on tiny blocks, through the scene class as the
+// driver runs it:
+// (1) linear elastic, no confinement, only the corner pinned (a homogeneous field meets every
+//     condition): the axial stress from the top driver and from the bottom reaction is the
+//     plane-strain modulus E / (1 - nu^2) times the axial strain, the points' sigma_xx stays 0, the
+//     plane-strain ties hold (u_z = 0);
+// (2) DEM cells (100 grains) at 416 kPa with the rough half bottom, local and nonlocal: the
+//     confining pressure is held (the points' mean sigma_xx is -p0: every vertical cut carries the
+//     side force), the bottom reaction equals the top load, the deviator rises, the DEM steps are
+//     counted; the nonlocal run's self weights are below 1 (the average does something);
+// (3) bad input: an unknown mesh, a nonlocal regularization without the decorator (and the reverse)
+//     are refused naming the parameter.
+#define BOOST_TEST_MODULE femdem_biaxial
+#include <boost/test/unit_test.hpp>
+
+#include <deal.II/base/mpi.h>
+
+#include <fracas/core/driver.h>
+#include <fracas/core/input_error.h>
+#include <fracas/core/json.h>
+#include <fracas/femdem/fem_dem_biaxial.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+using namespace fracas;
+
+namespace
+{
+  struct Mpi
+  {
+    Mpi()
+    {
+      static dealii::Utilities::MPI::MPI_InitFinalize mpi(boost::unit_test::framework::master_test_suite().argc,
+                                                          boost::unit_test::framework::master_test_suite().argv, 1);
+    }
+  };
+  BOOST_TEST_GLOBAL_FIXTURE(Mpi);
+
+  using Columns = std::map<std::string, std::vector<double>>;
+  Columns read_csv(const std::string &file)
+  {
+    std::ifstream            in(file);
+    std::string              line, h;
+    std::getline(in, line);
+    std::vector<std::string> names;
+    std::istringstream       hs(line);
+    while (std::getline(hs, h, ','))
+      names.push_back(h);
+    Columns cols;
+    while (std::getline(in, line))
+      {
+        std::istringstream ls(line);
+        std::string        v;
+        for (const auto &n : names)
+          {
+            std::getline(ls, v, ',');
+            cols[n].push_back(v.empty() ? NAN : std::stod(v));
+          }
+      }
+    return cols;
+  }
+
+  void run(const std::string &text, const std::string &dir, Json &summary)
+  {
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    dealii::ParameterHandler prm;
+    declare_parameters(prm);
+    prm.parse_input_from_string(text);
+    femdem::FemDemBiaxialScene scene;
+    prm.enter_subsection("Scene");
+    prm.enter_subsection("Fem dem biaxial");
+    scene.parse_parameters(prm);
+    prm.leave_subsection();
+    prm.leave_subsection();
+    RunContext ctx;
+    ctx.comm             = MPI_COMM_WORLD;
+    ctx.output_directory = dir;
+    ctx.prm              = &prm;
+    ctx.summary          = &summary;
+    scene.check_consistency(ctx);
+    scene.run(ctx);
+  }
+
+  double metric(const Json &summary, const std::string &key)
+  {
+    const std::string js = summary.dump(0);
+    const auto        at = js.find("\"" + key + "\"");
+    if (at == std::string::npos)
+      return NAN;
+    return std::stod(js.substr(js.find(':', at) + 1));
+  }
+
+  // 2 x 4 x 1 elements of 10 mm: W = 20 mm, H = 40 mm, T = 10 mm
+  const std::string block = R"(
+set Dimension = 3
+subsection Scene
+  set Model name = fem dem biaxial
+  subsection Fem dem biaxial
+    set Width = 0.02
+    set Height = 0.04
+    set Thickness = 0.01
+    set Mesh = 2x4
+)";
+  const std::string fe = R"(
+  end
+end
+subsection Finite elements
+  set Quadrature = one point
+  set Hourglass coefficient = 0.05
+end
+)";
+  const std::string rve = R"(
+  subsection Rve-driven
+    set Initial RVE = 1
+    subsection RVE 1
+      set Model name = DEM
+      subsection DEM
+        set Number of grains = 100
+        set Minimum diameter = 0.8e-3
+        set Maximum diameter = 1.0e-3
+        set Size distribution = uniform diameter
+        set Random seed = 3
+        set Unbalanced force tolerance = 0.05
+        set Apply steps = 10
+        set Minimum relaxation steps = 10
+        set Maximum relaxation steps = 500
+      end
+    end
+  end
+)";
+  // mass scaling 100; 3 axial periods (~2.4 ms each) to 0.2 % axial strain
+  const std::string dem_loading = R"(
+    set Confining pressure = 416e3
+    set Final axial strain = 2e-3
+    set Loading time = 7.2e-3
+    set Ramp time = 3.6e-3
+    set Time step = 1.2e-4
+    set Mass scaling = 100
+    set Mass damping = 300
+    set Rough bottom fraction = 0.5
+    set Output interval = 1
+    set Element output interval = 30
+)";
+} // namespace
+
+BOOST_AUTO_TEST_CASE(elastic_block_compresses_homogeneously_in_plane_strain)
+{
+  // E = 10 MPa, nu = 0.25, rho = 1650: c_p ~ 85 m/s, the column's axial period 4 H / c_p ~ 1.9 ms;
+  // loaded over ~17 periods (ramp over 8) to 1e-3: sigma = E / (1 - nu^2) 1e-3 = 10.67 kPa.
+  const std::string text = block + R"(
+    set Regularization = local
+    set Confining pressure = 0
+    set Final axial strain = 1e-3
+    set Loading time = 0.0326
+    set Ramp time = 0.0163
+    set Time step = 5e-5
+    set Rough bottom fraction = 0
+    set Output interval = 10
+    set Element output interval = 200
+)" + fe + R"(
+subsection Material model
+  set Model name = linear elastic
+  subsection Linear elastic
+    set Density = 1650
+    set Young's modulus = 10e6
+    set Poisson's ratio = 0.25
+  end
+end
+)";
+  Json summary;
+  run(text, "femdem_biaxial_elastic", summary);
+  const auto   s     = read_csv("femdem_biaxial_elastic/biaxial.csv");
+  const double sigma = 10e6 / (1 - 0.0625) * 1e-3;
+  BOOST_TEST(s.at("axial_strain").back() == 1e-3, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(s.at("sigma_axial_top").back() == sigma, boost::test_tools::tolerance(0.03));
+  BOOST_TEST(s.at("sigma_axial_bottom").back() == sigma, boost::test_tools::tolerance(0.03));
+  BOOST_TEST(-s.at("sigma_yy_points").back() == sigma, boost::test_tools::tolerance(0.03));
+  BOOST_TEST(std::abs(s.at("sigma_xx_points").back()) < 0.03 * sigma);
+  // plane strain: lateral strain nu / (1 - nu) of the axial one (expansion)
+  BOOST_TEST(s.at("lateral_strain").back() == 0.25 / 0.75 * 1e-3, boost::test_tools::tolerance(0.05));
+  const auto e = read_csv("femdem_biaxial_elastic/elements.csv");
+  BOOST_TEST(e.at("row").size() == 5u * 8u); // steps 0, 200, 400, 600 and the end (652)
+  for (std::size_t k = e.at("row").size() - 8; k < e.at("row").size(); ++k)
+    BOOST_TEST(-e.at("eps_yy")[k] == 1e-3, boost::test_tools::tolerance(0.03)); // homogeneous
+}
+
+BOOST_AUTO_TEST_CASE(dem_block_holds_the_confinement_and_balances_local_and_nonlocal)
+{
+  for (const bool nonlocal : {false, true})
+    {
+      const std::string material =
+        nonlocal ? std::string(R"(
+subsection Material model
+  set Model name = nonlocal strain increment
+  subsection Nonlocal strain increment
+    set Base model = rve-driven
+    set Nonlocal radius = 0.015
+    set Gaussian length = 0.0075
+  end
+)")
+                 : std::string("subsection Material model\n  set Model name = rve-driven\n");
+      const std::string text = block + "    set Regularization = " + (nonlocal ? "nonlocal" : "local") + "\n" +
+                               dem_loading + fe + material + rve + "end\n";
+      const std::string dir = nonlocal ? "femdem_biaxial_dem_nonlocal" : "femdem_biaxial_dem_local";
+      Json              summary;
+      run(text, dir, summary);
+      const auto s = read_csv(dir + "/biaxial.csv");
+      BOOST_TEST(s.at("step").size() == 61u);
+      const std::size_t last = s.at("step").size() - 1;
+      // the confinement: the points' mean sigma_xx at -p0 (equilibrium of every vertical cut)
+      for (std::size_t k = 0; k <= last; ++k)
+        BOOST_TEST(-s.at("sigma_xx_points")[k] == 416e3, boost::test_tools::tolerance(0.05));
+      // loaded: the deviator rises; the bottom reaction equals the top load (quasi-static)
+      const double qt = s.at("q_top")[last], qb = s.at("q_bottom")[last];
+      BOOST_TEST_MESSAGE((nonlocal ? "nonlocal" : "local") << ": q top " << qt << " bottom " << qb << " sigma_xx "
+                                                           << s.at("sigma_xx_points")[last]);
+      BOOST_TEST(std::abs(s.at("q_top")[0]) < 0.02 * 416e3); // the start is in equilibrium
+      BOOST_TEST(qt > 50e3);
+      BOOST_TEST(s.at("sigma_axial_bottom")[last] == s.at("sigma_axial_top")[last], boost::test_tools::tolerance(0.03));
+      BOOST_TEST(metric(summary, "dem_steps") > 0.);
+      BOOST_TEST(metric(summary, "grains") == 100.);
+      if (nonlocal)
+        {
+          BOOST_TEST(metric(summary, "nonlocal_self_weight_max") < 0.95);
+          BOOST_TEST(metric(summary, "nonlocal_self_weight_min") > 0.2);
+        }
+      else
+        BOOST_TEST(std::isnan(metric(summary, "nonlocal_self_weight_max")));
+      // the elements: the rough half bottom makes the field non-uniform
+      const auto   e   = read_csv(dir + "/elements.csv");
+      double       lo = 1e300, hi = -1e300;
+      const size_t n  = e.at("row").size();
+      BOOST_TEST(n == 3u * 8u); // steps 0, 30, 60
+      for (std::size_t k = n - 8; k < n; ++k)
+        lo = std::min(lo, -e.at("eps_yy")[k]), hi = std::max(hi, -e.at("eps_yy")[k]);
+      BOOST_TEST(hi > lo * 1.01);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_is_refused_naming_the_parameter)
+{
+  auto refused = [](const std::string &scene_lines, const std::string &material, const std::string &param) {
+    const std::string text = R"(
+set Dimension = 3
+subsection Scene
+  set Model name = fem dem biaxial
+  subsection Fem dem biaxial
+)" + scene_lines + fe + material;
+    dealii::ParameterHandler prm;
+    declare_parameters(prm);
+    prm.parse_input_from_string(text);
+    femdem::FemDemBiaxialScene scene;
+    std::string                msg;
+    try
+      {
+        prm.enter_subsection("Scene");
+        prm.enter_subsection("Fem dem biaxial");
+        scene.parse_parameters(prm);
+        prm.leave_subsection();
+        prm.leave_subsection();
+        Json       summary;
+        RunContext ctx;
+        ctx.comm             = MPI_COMM_WORLD;
+        ctx.output_directory = "femdem_biaxial_bad";
+        ctx.prm              = &prm;
+        ctx.summary          = &summary;
+        scene.check_consistency(ctx);
+      }
+    catch (const InputError &e)
+      {
+        msg = e.what();
+      }
+    BOOST_TEST_MESSAGE(msg);
+    BOOST_TEST(msg.find(param) != std::string::npos, param << " in '" << msg << "'");
+  };
+  const std::string rd = "subsection Material model\n  set Model name = rve-driven\nend\n";
+  const std::string nl = "subsection Material model\n  set Model name = nonlocal strain increment\nend\n";
+  refused("    set Mesh = huge\n", rd, "Scene/Fem dem biaxial/Mesh");
+  refused("    set Mesh = 8x\n", rd, "Scene/Fem dem biaxial/Mesh");
+  refused("    set Mesh = 0x4\n", rd, "Scene/Fem dem biaxial/Mesh");
+  refused("    set Regularization = nonlocal\n", rd, "Scene/Fem dem biaxial/Regularization");
+  refused("    set Regularization = local\n", nl, "Scene/Fem dem biaxial/Regularization");
+  refused("    set Regularization = gradient\n", rd, "Scene/Fem dem biaxial/Regularization");
+  unsigned nx = 0, ny = 0;
+  BOOST_TEST(femdem::FemDemBiaxialScene::parse_mesh("12x32", nx, ny));
+  BOOST_TEST(nx == 12u);
+  BOOST_TEST(ny == 32u);
+}
