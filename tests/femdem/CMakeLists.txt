@@ -17,3 +17,8 @@ fracas_add_unit_test(femdem_simple_shear simple_shear.cc LIBS fracas_femdem)
 fracas_add_unit_test(femdem_nonlocal_box nonlocal_box.cc LIBS fracas_femdem)
 # The plane-strain biaxial scene (seed §2.3.5) on tiny blocks: plane strain, confinement held, reactions, bad input.
 fracas_add_unit_test(femdem_biaxial biaxial.cc LIBS fracas_femdem)
+# The biaxial scene with the nonlocal strain increment on 1 and 2 ranks: the same curve, DEM steps per rank.
+add_test(NAME femdem_biaxial_ranks
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/biaxial_ranks.sh $<TARGET_FILE:fracas-femdem>
+          ${CMAKE_SOURCE_DIR}/prm/fem_dem_biaxial.prm ${CMAKE_CURRENT_BINARY_DIR}/biaxial_ranks ${FRACAS_MPIEXEC})
+set_tests_properties(femdem_biaxial_ranks PROPERTIES LABELS "mpi;fast")
