@@ -22,6 +22,25 @@ namespace fracas::femdem
   namespace
   {
     const std::string where = "Scene/Fem dem biaxial/";
+
+    /** The top's downward displacement: a slow phase (velocity ramped over t_r to v1, reaching d1 at
+        t1), a half-cosine transition over t_r to v2, then v2; without a slow phase (t1 = 0) v2 from
+        the start. */
+    struct TwoRateLoading
+    {
+      double t_r = 0., t1 = 0., v1 = 0., v2 = 0., d1 = 0.;
+      double operator()(const double t) const
+      {
+        if (t1 <= 0.)
+          return ramped_displacement(t, v2, t_r);
+        if (t < t1)
+          return ramped_displacement(t, v1, t_r);
+        const double tau = t - t1;
+        if (tau < t_r)
+          return d1 + v1 * tau + (v2 - v1) * (0.5 * tau - t_r / (2. * M_PI) * std::sin(M_PI * tau / t_r));
+        return d1 + v1 * t_r + 0.5 * (v2 - v1) * t_r + v2 * (tau - t_r);
+      }
+    };
   } // namespace
 
   FemDemBiaxialScene::FemDemBiaxialScene()  = default;
@@ -66,6 +85,12 @@ namespace fracas::femdem
     prm.declare_entry("Final axial strain", "0.04", Double(0), "-u_y(top) / H at the end.");
     prm.declare_entry("Loading time", "1", Double(0), "Coarse (mass-scaled) time to the final strain (s).");
     prm.declare_entry("Ramp time", "0.1", Double(0), "The top velocity rises by a half cosine over this time (s).");
+    prm.declare_entry("Slow strain", "0", Double(0),
+                      "A slow first phase: the axial strain reached at the Slow time (after the ramp), before a "
+                      "half-cosine transition over the Ramp time to the faster rate that reaches the Final axial "
+                      "strain at the Loading time. It lets the pre-peak branch span several axial periods (a peak "
+                      "reached within one period is reached first at the loaded top). 0: one rate.");
+    prm.declare_entry("Slow time", "0", Double(0), "The end of the slow phase (s); with Slow strain > 0.");
     prm.declare_entry("Time step", "0", Double(0), "Coarse time step (s); at most sqrt(Mass scaling) x the critical "
                       "step of eq. 2.65. 0: 0.9 x that step (each mesh its own).");
     prm.declare_entry("Mass scaling", "1", Double(0), "Factor on the coarse nodal masses (quasi-static loading).");
@@ -94,6 +119,8 @@ namespace fracas::femdem
     mass_scaling     = prm.get_double("Mass scaling");
     mass_damping     = prm.get_double("Mass damping");
     rough_fraction   = prm.get_double("Rough bottom fraction");
+    slow_strain      = prm.get_double("Slow strain");
+    slow_time        = prm.get_double("Slow time");
     output_interval  = prm.get_integer("Output interval");
     element_interval = prm.get_integer("Element output interval");
     require(width > 0 && height > 0 && thickness > 0, where + "Width", "the block needs positive dimensions");
@@ -104,6 +131,12 @@ namespace fracas::femdem
     require(final_strain > 0 && final_strain < 0.5, where + "Final axial strain", "must be in (0, 0.5)");
     require(loading_time > 0, where + "Loading time", "must be positive");
     require(ramp_time < loading_time, where + "Ramp time", "must be shorter than the Loading time");
+    if (slow_strain > 0.)
+      {
+        require(slow_strain < final_strain, where + "Slow strain", "must be below the Final axial strain");
+        require(slow_time >= ramp_time && slow_time + ramp_time < loading_time, where + "Slow time",
+                "must leave the Ramp time before and after it within the Loading time");
+      }
     require(time_step <= loading_time, where + "Time step", "must be in [0, Loading time] (0: 0.9 x critical)");
     require(mass_scaling > 0, where + "Mass scaling", "must be positive");
   }
@@ -228,7 +261,20 @@ namespace fracas::femdem
     const double dt      = dt_run;
     const auto   n_steps = static_cast<unsigned long>(std::ceil(loading_time / dt - 1e-9));
     const double t_end   = n_steps * dt;
-    const double v0      = final_strain * height / (t_end - 0.5 * ramp_time);
+    TwoRateLoading load;
+    load.t_r = ramp_time;
+    if (slow_strain > 0.)
+      {
+        load.t1 = slow_time;
+        load.d1 = slow_strain * height;
+        load.v1 = load.d1 / (slow_time - 0.5 * ramp_time);
+        load.v2 = (final_strain * height - load.d1 - 0.5 * ramp_time * load.v1) / (t_end - slow_time - 0.5 * ramp_time);
+        if (!(load.v2 > 0.))
+          throw InputError(where + "Slow strain", "leaves no room for the fast phase (its velocity would not be positive)");
+      }
+    else
+      load.v2 = final_strain * height / (t_end - 0.5 * ramp_time);
+    const double v0 = load.v2;
     P.internal_force(u_g, u_old_g, f_int, 0., dt);
     P.commit_state();
 
@@ -291,8 +337,8 @@ namespace fracas::femdem
     for (unsigned long n = 0; n <= n_steps; ++n)
       {
         const double t      = n * dt;
-        const double u_now  = -ramped_displacement(t, v0, ramp_time);
-        const double u_next = -ramped_displacement(t + dt, v0, ramp_time);
+        const double u_now  = -load(t);
+        const double u_next = -load(t + dt);
         nodes.sum(f_int.begin(), F);
         for (auto &f : F)
           f = -f;
@@ -403,6 +449,7 @@ namespace fracas::femdem
     m.set("mesh", mesh_name).set("elements_x", nx).set("elements_y", ny).set("regularization", regularization);
     m.set("steps", n_steps).set("time_step", dt).set("loading_time", t_end).set("ramp_time", ramp_time);
     m.set("final_axial_strain", -U[gid(0, ny, 1)] / height).set("top_velocity", v0);
+    m.set("slow_strain", slow_strain).set("slow_time", slow_time).set("slow_top_velocity", load.v1);
     m.set("confining_pressure", p0).set("mass_scaling", mass_scaling).set("mass_damping", mass_damping);
     m.set("rough_bottom_nodes", n_rough);
     m.set("coarse_critical_time_step_eq_2_65", P.critical_time_step());

@@ -189,6 +189,46 @@ end
     BOOST_TEST(-e.at("eps_yy")[k] == 1e-3, boost::test_tools::tolerance(0.03)); // homogeneous
 }
 
+BOOST_AUTO_TEST_CASE(two_rate_loading_reaches_the_slow_strain_at_the_slow_time)
+{
+  const std::string text = block + R"(
+    set Regularization = local
+    set Confining pressure = 0
+    set Final axial strain = 1e-3
+    set Slow strain = 4e-4
+    set Slow time = 0.02
+    set Loading time = 0.0326
+    set Ramp time = 0.005
+    set Time step = 5e-5
+    set Output interval = 1
+    set Element output interval = 1000
+)" + fe + R"(
+subsection Material model
+  set Model name = linear elastic
+  subsection Linear elastic
+    set Density = 1650
+    set Young's modulus = 10e6
+    set Poisson's ratio = 0.25
+  end
+end
+)";
+  Json summary;
+  run(text, "femdem_biaxial_two_rate", summary);
+  const auto s = read_csv("femdem_biaxial_two_rate/biaxial.csv");
+  BOOST_TEST(s.at("step").size() == 653u);
+  BOOST_TEST(s.at("time")[400] == 0.02, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(s.at("axial_strain")[400] == 4e-4, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(s.at("axial_strain").back() == 1e-3, boost::test_tools::tolerance(1e-9));
+  // slow, then faster: the strain rate after the transition exceeds the slow one
+  const double slow = (s.at("axial_strain")[300] - s.at("axial_strain")[200]) / (s.at("time")[300] - s.at("time")[200]);
+  const double fast = (s.at("axial_strain")[600] - s.at("axial_strain")[550]) / (s.at("time")[600] - s.at("time")[550]);
+  BOOST_TEST(slow == 4e-4 / (0.02 - 0.0025), boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(fast > 2. * slow);
+  // monotonic: the top never moves up
+  for (std::size_t k = 1; k < s.at("axial_strain").size(); ++k)
+    BOOST_TEST(s.at("axial_strain")[k] >= s.at("axial_strain")[k - 1]);
+}
+
 BOOST_AUTO_TEST_CASE(dem_block_holds_the_confinement_and_balances_local_and_nonlocal)
 {
   for (const bool nonlocal : {false, true})
@@ -286,6 +326,10 @@ subsection Scene
   refused("    set Regularization = nonlocal\n", rd, "Scene/Fem dem biaxial/Regularization");
   refused("    set Regularization = local\n", nl, "Scene/Fem dem biaxial/Regularization");
   refused("    set Regularization = gradient\n", rd, "Scene/Fem dem biaxial/Regularization");
+  refused("    set Final axial strain = 0.01\n    set Slow strain = 0.02\n    set Slow time = 0.5\n", rd,
+          "Scene/Fem dem biaxial/Slow strain");
+  refused("    set Final axial strain = 0.01\n    set Slow strain = 0.005\n    set Slow time = 0.95\n", rd,
+          "Scene/Fem dem biaxial/Slow time");
   unsigned nx = 0, ny = 0;
   BOOST_TEST(femdem::FemDemBiaxialScene::parse_mesh("12x32", nx, ny));
   BOOST_TEST(nx == 12u);

@@ -9,7 +9,7 @@ rm -rf "$W"; mkdir -p "$W"
 S="Scene/Fem dem biaxial"; D="Material model/Rve-driven/RVE 1/DEM"; N="Material model/Nonlocal strain increment"
 set -- --set "$S/Width=0.02" --set "$S/Height=0.04" --set "$S/Thickness=0.01" --set "$S/Mesh=2x4" \
   --set "$S/Final axial strain=1e-3" --set "$S/Loading time=3.6e-3" --set "$S/Ramp time=1.8e-3" \
-  --set "$S/Time step=1.2e-4" --set "$S/Mass scaling=100" --set "$S/Output interval=1" --set "$S/Element output interval=10" \
+  --set "$S/Slow strain=0" --set "$S/Time step=1.2e-4" --set "$S/Mass scaling=100" --set "$S/Output interval=1" --set "$S/Element output interval=10" \
   --set "$N/Nonlocal radius=0.015" --set "$N/Gaussian length=0.0075" \
   --set "$D/Number of grains=100" --set "$D/Minimum diameter=0.8e-3" --set "$D/Maximum diameter=1.0e-3" \
   --set "$D/Random seed=3"

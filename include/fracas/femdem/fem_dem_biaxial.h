@@ -12,8 +12,10 @@
 // - plane strain: u_z = 0 at every node, and the nodes of z = 0 and z = T move together in x and y
 //   (one element through the thickness: eps_zz = eps_xz = eps_yz = 0);
 // - top (y = H): u_y prescribed downwards (displacement control), the velocity ramped smoothly
-//   (half cosine over `Ramp time`) to a constant that reaches `Final axial strain` x H at the end;
-//   u_x free (a smooth platen);
+//   (half cosine over `Ramp time`) to a constant that reaches `Final axial strain` x H at the end,
+//   optionally after a slow phase to `Slow strain` at `Slow time` (the pre-peak branch then spans
+//   several axial periods: a peak reached within a fraction of a period is reached first near the
+//   loaded top, which then takes all the deformation); u_x free (a smooth platen);
 // - sides (x = 0, x = W): the constant confining pressure p0 as nodal forces p0 T l_j, l_j the
 //   node's tributary length in the current (deformed) y positions of the side's nodes;
 // - bottom (y = 0), asymmetric: u_y = 0 everywhere; u_x = 0 on the nodes with x <= `Rough bottom
@@ -71,7 +73,7 @@ namespace fracas::femdem
     std::string  mesh_name = "coarse", regularization = "local";
     double       width = 0.04, height = 0.105, thickness = 0.005, p0 = 416e3;
     double       final_strain = 0.04, loading_time = 1., ramp_time = 0.1, time_step = 1e-3, mass_scaling = 1.;
-    double       rough_fraction = 0.5, mass_damping = 0.;
+    double       rough_fraction = 0.5, mass_damping = 0., slow_strain = 0., slow_time = 0.;
     unsigned int nx = 8, ny = 21;
     unsigned int output_interval = 10, element_interval = 50;
   };
