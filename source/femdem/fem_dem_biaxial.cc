@@ -84,7 +84,9 @@ namespace fracas::femdem
     prm.declare_entry("Confining pressure", "416e3", Double(0), "p0 on the vertical sides (Pa); seed: as in §2.3.4, 416 kPa.");
     prm.declare_entry("Final axial strain", "0.04", Double(0), "-u_y(top) / H at the end.");
     prm.declare_entry("Loading time", "1", Double(0), "Coarse (mass-scaled) time to the final strain (s).");
-    prm.declare_entry("Ramp time", "0.1", Double(0), "The top velocity rises by a half cosine over this time (s).");
+    prm.declare_entry("Ramp time", "0.1", Double(0), "The top velocity rises by a half cosine over this time (s). 0: the "
+                      "top moves at its velocity from the start and every node starts with the vertical velocity of "
+                      "the homogeneous solution, -v y / H (no wave from the loaded top).");
     prm.declare_entry("Slow strain", "0", Double(0),
                       "A slow first phase: the axial strain reached at the Slow time (after the ramp), before a "
                       "half-cosine transition over the Ramp time to the faster rate that reaches the Final axial "
@@ -333,6 +335,17 @@ namespace fracas::femdem
     std::string         stop_reason;
     unsigned long       stop_step = n_steps;
     std::vector<double> U_prev    = U;
+    // Ramp time = 0: the specimen starts with the homogeneous solution's vertical velocity profile
+    // v_y = -v y / H (v the top's first velocity), so no wave runs down from the loaded top (the
+    // usual start of a quasi-static explicit run; a peak reached before such a wave has settled is
+    // reached first at the top, which then takes the deformation)
+    if (ramp_time <= 0.)
+      {
+        const double v_start = slow_strain > 0. ? load.v1 : load.v2;
+        for (unsigned g = 0; g < ng; ++g)
+          if (comp_of(g) == 1 && row_of(g) > 0)
+            V[g] = -v_start * row_of(g) * hy / height;
+      }
     const double        damp_lo = 1. - 0.5 * mass_damping * dt, damp_hi = 1. + 0.5 * mass_damping * dt;
     for (unsigned long n = 0; n <= n_steps; ++n)
       {

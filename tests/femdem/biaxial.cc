@@ -189,6 +189,43 @@ end
     BOOST_TEST(-e.at("eps_yy")[k] == 1e-3, boost::test_tools::tolerance(0.03)); // homogeneous
 }
 
+BOOST_AUTO_TEST_CASE(elastic_block_started_with_the_linear_velocity_profile_has_no_wave)
+{
+  // Ramp time = 0: every node starts with v_y = -v y / H: the strain is homogeneous along the height
+  // from the first steps (with a ramp from rest the top rows lead by a wave transit)
+  const std::string text = block + R"(
+    set Regularization = local
+    set Confining pressure = 0
+    set Final axial strain = 1e-3
+    set Loading time = 0.0326
+    set Ramp time = 0
+    set Time step = 5e-5
+    set Rough bottom fraction = 0
+    set Output interval = 10
+    set Element output interval = 20
+)" + fe + R"(
+subsection Material model
+  set Model name = linear elastic
+  subsection Linear elastic
+    set Density = 1650
+    set Young's modulus = 10e6
+    set Poisson's ratio = 0.25
+  end
+end
+)";
+  Json summary;
+  run(text, "femdem_biaxial_linear_start", summary);
+  const auto e = read_csv("femdem_biaxial_linear_start/elements.csv");
+  // at step 20 (1 ms, about half an axial period): every element within 5 % of the homogeneous strain (the lateral motion starts from rest)
+  for (std::size_t k = 8; k < 16; ++k)
+    {
+      BOOST_TEST(e.at("step")[k] == 20.);
+      BOOST_TEST(-e.at("eps_yy")[k] == 20 * 5e-5 * 1e-3 / 0.0326, boost::test_tools::tolerance(0.05));
+    }
+  const auto s = read_csv("femdem_biaxial_linear_start/biaxial.csv");
+  BOOST_TEST(s.at("sigma_axial_top").back() == 10e6 / (1 - 0.0625) * 1e-3, boost::test_tools::tolerance(0.03));
+}
+
 BOOST_AUTO_TEST_CASE(two_rate_loading_reaches_the_slow_strain_at_the_slow_time)
 {
   const std::string text = block + R"(

@@ -15,7 +15,9 @@
 //   (half cosine over `Ramp time`) to a constant that reaches `Final axial strain` x H at the end,
 //   optionally after a slow phase to `Slow strain` at `Slow time` (the pre-peak branch then spans
 //   several axial periods: a peak reached within a fraction of a period is reached first near the
-//   loaded top, which then takes all the deformation); u_x free (a smooth platen);
+//   loaded top, which then takes all the deformation), or with `Ramp time = 0` at one velocity from
+//   the start with every node's initial vertical velocity that of the homogeneous solution,
+//   -v y / H (no wave runs down from the top); u_x free (a smooth platen);
 // - sides (x = 0, x = W): the constant confining pressure p0 as nodal forces p0 T l_j, l_j the
 //   node's tributary length in the current (deformed) y positions of the side's nodes;
 // - bottom (y = 0), asymmetric: u_y = 0 everywhere; u_x = 0 on the nodes with x <= `Rough bottom
