@@ -355,16 +355,13 @@ namespace fracas::femdem
         nodes.sum(f_int.begin(), F);
         for (auto &f : F)
           f = -f;
-        // the confining pressure on the sides: p0 T times the tributary length in the current y
+        // the confining pressure on the sides: p0 T times the node's tributary length (reference
+        // configuration, as the small-strain stresses are: a pressure over the current, shortened
+        // length would lower the confinement of the most compressed rows by their strain, a softening
+        // of this model's own that gathered the deformation in the top rows)
         for (const unsigned i : {0u, nx})
           for (unsigned j = 0; j <= ny; ++j)
-            {
-              const double y_lo = j > 0 ? 0.5 * ((j - 1) * hy + U[gid(i, j - 1, 1)] + j * hy + U[gid(i, j, 1)])
-                                        : U[gid(i, 0, 1)];
-              const double y_hi = j < ny ? 0.5 * ((j + 1) * hy + U[gid(i, j + 1, 1)] + j * hy + U[gid(i, j, 1)])
-                                         : ny * hy + U[gid(i, ny, 1)];
-              F[gid(i, j, 0)] += (i == 0 ? 1. : -1.) * p0 * thickness * (y_hi - y_lo);
-            }
+            F[gid(i, j, 0)] += (i == 0 ? 1. : -1.) * p0 * thickness * hy * (j == 0 || j == ny ? 0.5 : 1.);
         R_top = 0., R_bot = 0.;
         for (unsigned g = 0; g < ng; ++g)
           {

@@ -19,7 +19,7 @@
 //   the start with every node's initial vertical velocity that of the homogeneous solution,
 //   -v y / H (no wave runs down from the top); u_x free (a smooth platen);
 // - sides (x = 0, x = W): the constant confining pressure p0 as nodal forces p0 T l_j, l_j the
-//   node's tributary length in the current (deformed) y positions of the side's nodes;
+//   node's tributary length (reference configuration, consistent with the small-strain stresses);
 // - bottom (y = 0), asymmetric: u_y = 0 everywhere; u_x = 0 on the nodes with x <= `Rough bottom
 //   fraction` x W (a rough left part; at least the corner x = 0 is pinned), u_x free on the rest
 //   (smooth). With a fraction of 0 only the corner is pinned: the homogeneous solution then meets
