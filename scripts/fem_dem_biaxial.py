@@ -1,0 +1,376 @@
+#!/usr/bin/python3
+"""FEM x DEM example (d): plane-strain biaxial compression, local against nonlocal, three meshes
+(seed §2.3.5, Figs. 2.15-2.19). Runs prm/fem_dem_biaxial.prm six times (meshes coarse / medium /
+fine x local / nonlocal), one run at a time under `nice -n 10`, then writes
+results/fem_dem_biaxial.{md,csv,png}, results/fem_dem_biaxial_curves.csv and
+results/fem_dem_biaxial_contours.png.
+
+Usage (from the repository root, after `cmake --build build --target fracas-femdem`):
+  /usr/bin/python3 scripts/fem_dem_biaxial.py            # run what is missing, then analyse
+  /usr/bin/python3 scripts/fem_dem_biaxial.py --analyse  # only analyse the runs in out-fem-dem/biaxial
+  --fine-final-strain 0.025: the fine runs only to 2.5 % (same rate and step, stopped earlier)
+  extra driver arguments after --, e.g. -- --set "Scene/Fem dem biaxial/Final axial strain=0.03"
+
+Measures (defined here, used in the .md):
+- q = (q_top + q_bottom) / 2, the deviatoric stress sigma_axial - p0 from the mean of the top driver's
+  and the bottom support's force over the initial area W T (their difference is the inertia).
+- post-peak spread at a fixed axial strain past the peak: (max - min) / mean of q over the three
+  meshes, for local and for nonlocal; reported at each strain of POST_STRAINS past the latest peak
+  plus 0.5 % and as their mean.
+- band: the increment of the compressive vertical strain -d eps_yy per element from the snapshot
+  at the peak to the last one; the band is the set of elements where it exceeds twice its mean over
+  the specimen; its width = its area / its length, the length from the second moments of the band's
+  element centres (a uniform strip of length L has variance L^2 / 12 along it): L = sqrt(12 lambda_max).
+"""
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+FD = os.path.join(ROOT, os.environ.get("BUILD", "build"), "source/femdem/fracas-femdem")
+PRM = os.path.join(ROOT, "prm/fem_dem_biaxial.prm")
+OUT = os.path.join(ROOT, os.environ.get("OUT", "out-fem-dem/biaxial"))
+RES = os.path.join(ROOT, os.environ.get("RES", "results"))
+MESHES = [("coarse", 8, 21), ("medium", 10, 26), ("fine", 12, 32)]
+REGS = ["local", "nonlocal"]
+POST_STRAINS = [0.01, 0.015, 0.02, 0.025, 0.03, 0.035]
+W, H = 0.04, 0.105
+PRM_FINAL_STRAIN, PRM_LOADING_TIME = 0.035, 0.3  # as in the prm (one rate, Ramp time = 0)
+R, ELL = 6.75e-3, 3.375e-3  # as in the prm: Nonlocal radius, Gaussian length
+
+
+def run_dir(mesh, reg):
+    return os.path.join(OUT, f"{mesh}_{reg}")
+
+
+def run_all(extra, fine_strain=None):
+    """fine_strain: run the fine mesh only to this axial strain, at the prm's rate and time step (the
+    same trajectory, stopped earlier; used when the machine is too loaded for the full runs)."""
+    for mesh, _, _ in MESHES:
+        for reg in REGS:
+            d = run_dir(mesh, reg)
+            if os.path.exists(os.path.join(d, "summary.json")):
+                print(f"{mesh} {reg}: done before, kept", flush=True)
+                continue
+            os.makedirs(d, exist_ok=True)
+            S = "Scene/Fem dem biaxial"
+            cmd = ["nice", "-n", "10", FD, PRM, "--output-dir", d, "--set", f"{S}/Mesh={mesh}",
+                   "--set", f"{S}/Regularization={reg}",
+                   "--set", "Material model/Model name=" + ("nonlocal strain increment" if reg == "nonlocal" else "rve-driven")]
+            if mesh == "fine" and fine_strain:
+                cmd += ["--set", f"{S}/Final axial strain={fine_strain:g}",
+                        "--set", f"{S}/Loading time={PRM_LOADING_TIME * fine_strain / PRM_FINAL_STRAIN:.6g}"]
+            cmd += extra
+            t0 = time.time()
+            with open(os.path.join(d, "log"), "w") as log:
+                rc = subprocess.call(cmd, stdout=log, stderr=subprocess.STDOUT,
+                                     env=dict(os.environ, OMP_NUM_THREADS="1", OMP_WAIT_POLICY="passive"))
+            with open(os.path.join(d, "time"), "w") as f:
+                f.write(f"{time.time() - t0:.1f}\n")
+            print(f"{mesh} {reg}: exit {rc}, {time.time() - t0:.0f} s", flush=True)
+
+
+def read_csv(path):
+    with open(path) as f:
+        r = csv.DictReader(f)
+        rows = list(r)
+    return {k: np.array([float(x[k]) if x[k] != "" else np.nan for x in rows]) for k in rows[0].keys()}
+
+
+def smooth(y, n=5):
+    if len(y) < n:
+        return y
+    k = np.ones(n) / n
+    p = np.pad(y, (n // 2, n // 2), mode="edge")
+    return np.convolve(p, k, mode="valid")
+
+
+def band(el, peak_strain):
+    """Band of the increment of -eps_yy from the snapshot at the peak to the last one."""
+    steps = np.unique(el["step"])
+    strain_of = {s: el["axial_strain"][el["step"] == s][0] for s in steps}
+    s_peak = min(steps, key=lambda s: abs(strain_of[s] - peak_strain))
+    s_last = steps[-1]
+    a = el["step"] == s_peak
+    b = el["step"] == s_last
+    order_a = np.lexsort((el["column"][a], el["row"][a]))
+    order_b = np.lexsort((el["column"][b], el["row"][b]))
+    x = el["x_center"][b][order_b]
+    y = el["y_center"][b][order_b]
+    d = -(el["eps_yy"][b][order_b] - el["eps_yy"][a][order_a])
+    nx = int(el["column"].max())
+    ny = int(el["row"].max())
+    area_el = (W / nx) * (H / ny)
+    mean = d.mean()
+    out = dict(peak_snapshot_strain=strain_of[s_peak], last_strain=strain_of[s_last], mean_increment=mean,
+               max_over_mean=d.max() / mean if mean > 0 else np.nan)
+
+    def zone_width(zone, tag):
+        out[f"{tag}zone_elements"] = int(zone.sum())
+        if zone.sum() >= 3:
+            P = np.c_[x[zone], y[zone]]
+            C = np.cov(P.T, bias=True)
+            lam, vec = np.linalg.eigh(C)
+            L = math.sqrt(12 * lam[-1])
+            A = zone.sum() * area_el
+            ang = math.degrees(math.atan2(vec[1, -1], vec[0, -1])) % 180
+            out.update({f"{tag}width_mm": 1e3 * A / L, f"{tag}length_mm": 1e3 * L, f"{tag}angle_deg": ang})
+        else:
+            out.update({f"{tag}width_mm": np.nan, f"{tag}length_mm": np.nan, f"{tag}angle_deg": np.nan})
+
+    zone_width(d > 2 * mean, "")  # the band: above twice the mean
+    zone_width(d > 0.5 * (mean + d.max()), "half_")  # a diffuse zone: above half-way from the mean to the max
+    return out, (x, y, d, nx, ny, strain_of[s_last])
+
+
+def kernel_spectrum():
+    """Smallest eigenvalue and self weight of the normalized Gaussian weights on the three meshes."""
+    rows = []
+    for mesh, nx, ny in MESHES:
+        hx, hy = W / nx, H / ny
+        X, Y = np.meshgrid((np.arange(nx) + 0.5) * hx, (np.arange(ny) + 0.5) * hy)
+        P = np.c_[X.ravel(), Y.ravel()]
+        r = np.linalg.norm(P[:, None] - P[None], axis=2)
+        for name, ell in [("R/3 (default)", R / 3), ("R/2 (this study)", ELL)]:
+            w = np.where(r < R, np.exp(-(r / ell) ** 2), 0.0)
+            dsum = w.sum(1)
+            S = w / np.sqrt(dsum[:, None] * dsum[None])
+            rows.append((mesh, name, np.linalg.eigvalsh(S).min(), np.median(np.diag(w) / dsum)))
+    return rows
+
+
+def analyse():
+    os.makedirs(RES, exist_ok=True)
+    runs = {}
+    for mesh, nx, ny in MESHES:
+        for reg in REGS:
+            d = run_dir(mesh, reg)
+            if not os.path.exists(os.path.join(d, "summary.json")):
+                continue
+            s = json.load(open(os.path.join(d, "summary.json")))
+            c = read_csv(os.path.join(d, "biaxial.csv"))
+            el = read_csv(os.path.join(d, "elements.csv"))
+            q = 0.5 * (c["q_top"] + c["q_bottom"])
+            qs = smooth(q)
+            ip = int(np.argmax(qs))
+            wall = float(open(os.path.join(d, "time")).read()) if os.path.exists(os.path.join(d, "time")) else s["timers"]["wall_s"]
+            b, field = band(el, c["axial_strain"][ip])
+            runs[(mesh, reg)] = dict(nx=nx, ny=ny, s=s, c=c, q=q, qs=qs, peak_q=qs[ip], peak_strain=c["axial_strain"][ip],
+                                     band=b, field=field, wall=wall)
+    if not runs:
+        print("no runs found in", OUT)
+        return
+    # post-peak spreads
+    latest_peak = max(r["peak_strain"] for r in runs.values())
+    strains = [e for e in POST_STRAINS if e >= latest_peak + 0.005]
+    spreads = {}
+    for reg in REGS:
+        have = [m for m, _, _ in MESHES if (m, reg) in runs]
+        rows = []
+        for e in strains:
+            vals = []
+            for m in have:
+                r = runs[(m, reg)]
+                if r["c"]["axial_strain"][-1] >= e - 1e-9:
+                    vals.append(np.interp(e, r["c"]["axial_strain"], r["qs"]))
+            if len(vals) == 3:
+                rows.append((e, vals, (max(vals) - min(vals)) / np.mean(vals)))
+        spreads[reg] = rows
+    # CSV of the runs
+    with open(os.path.join(RES, "fem_dem_biaxial.csv"), "w") as f:
+        w = csv.writer(f)
+        w.writerow(["mesh", "regularization", "elements_x", "elements_y", "points", "time_step", "steps", "peak_q",
+                    "peak_axial_strain", "final_axial_strain"] + [f"q_at_{e:g}" for e in POST_STRAINS] +
+                   ["band_width_mm", "band_length_mm", "band_angle_deg", "band_elements", "band_max_over_mean",
+                    "zone_half_width_mm", "zone_half_angle_deg", "zone_half_elements", "nonlocal_self_weight_mean", "dem_steps", "dem_relaxations_not_converged", "wall_s",
+                    "max_top_bottom_mismatch_after_ramp", "stopped_early"])
+        for (m, reg), r in runs.items():
+            mt = r["s"]["metrics"]
+            qat = [np.interp(e, r["c"]["axial_strain"], r["qs"]) if r["c"]["axial_strain"][-1] >= e - 1e-9 else np.nan
+                   for e in POST_STRAINS]
+            b = r["band"]
+            w.writerow([m, reg, r["nx"], r["ny"], r["nx"] * r["ny"], mt["time_step"], mt["steps"], f"{r['peak_q']:.6g}",
+                        f"{r['peak_strain']:.6g}", f"{r['c']['axial_strain'][-1]:.6g}"] + [f"{v:.6g}" for v in qat] +
+                       [f"{b['width_mm']:.4g}", f"{b['length_mm']:.4g}", f"{b['angle_deg']:.4g}", b["zone_elements"],
+                        f"{b['max_over_mean']:.4g}", f"{b['half_width_mm']:.4g}", f"{b['half_angle_deg']:.4g}",
+                        b["half_zone_elements"], f"{mt.get('nonlocal_self_weight_mean', 1.0):.4g}", mt["dem_steps"],
+                        mt["dem_relaxations_not_converged"], f"{r['wall']:.1f}",
+                        f"{mt['max_top_bottom_mismatch_after_ramp']:.4g}", mt["stopped_early"]])
+    with open(os.path.join(RES, "fem_dem_biaxial_curves.csv"), "w") as f:
+        w = csv.writer(f)
+        w.writerow(["mesh", "regularization", "axial_strain", "q_top", "q_bottom", "q", "q_smoothed", "volumetric_strain"])
+        for (m, reg), r in runs.items():
+            c = r["c"]
+            for k in range(len(c["step"])):
+                w.writerow([m, reg, f"{c['axial_strain'][k]:.6g}", f"{c['q_top'][k]:.6g}", f"{c['q_bottom'][k]:.6g}",
+                            f"{r['q'][k]:.6g}", f"{r['qs'][k]:.6g}", f"{c['volumetric_strain'][k]:.6g}"])
+    # stress-strain plot
+    fig, axs = plt.subplots(1, 2, figsize=(11, 4.2), sharey=True)
+    for ax, reg in zip(axs, REGS):
+        for (m, nx, ny), col in zip(MESHES, ["C0", "C1", "C2"]):
+            if (m, reg) not in runs:
+                continue
+            r = runs[(m, reg)]
+            ax.plot(100 * r["c"]["axial_strain"], r["q"] / 1e3, color=col, alpha=0.25, lw=0.8)
+            ax.plot(100 * r["c"]["axial_strain"], r["qs"] / 1e3, color=col, label=f"{m} {nx}x{ny}")
+        for e in strains:
+            ax.axvline(100 * e, color="0.85", lw=0.6, zorder=0)
+        ax.set_title(f"{reg}" + (f" (R = {1e3 * R:g} mm, l = {1e3 * ELL:g} mm)" if reg == "nonlocal" else ""))
+        ax.set_xlabel("axial strain (%)")
+        ax.legend()
+    axs[0].set_ylabel("q = sigma_axial - p0 (kPa)")
+    fig.suptitle("FEM x DEM plane-strain biaxial, p0 = 416 kPa (faint: raw, bold: 5-row moving mean)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(RES, "fem_dem_biaxial.png"), dpi=120)
+    # contours: total compressive vertical strain at the last snapshot, and its increment since the peak
+    fig, axs = plt.subplots(2, 6, figsize=(14, 7.5))
+    for i, reg in enumerate(REGS):
+        for j, (m, nx, ny) in enumerate(MESHES):
+            for k, what in enumerate(["total", "since peak"]):
+                ax = axs[i, 2 * j + k]
+                ax.set_aspect("equal")
+                ax.set_xticks([])
+                ax.set_yticks([])
+                if (m, reg) not in runs:
+                    ax.set_title(f"{m} {reg}: not run", fontsize=8)
+                    continue
+                r = runs[(m, reg)]
+                el = read_csv(os.path.join(run_dir(m, reg), "elements.csv"))
+                last = el["step"] == el["step"].max()
+                x, y, d, nx_, ny_, e_last = r["field"]
+                if what == "total":
+                    o = np.lexsort((el["column"][last], el["row"][last]))
+                    v = -el["eps_yy"][last][o]
+                else:
+                    v = d
+                im = ax.pcolormesh(np.linspace(0, 1e3 * W, nx_ + 1), np.linspace(0, 1e3 * H, ny_ + 1),
+                                   100 * v.reshape(ny_, nx_), cmap="viridis", shading="flat")
+                plt.colorbar(im, ax=ax, fraction=0.08, pad=0.02)
+                ttl = f"{m} {reg}\n-eps_yy (%) " + ("at " + f"{100 * e_last:.1f} %" if what == "total" else "since peak")
+                if what != "total" and not np.isnan(r["band"]["width_mm"]):
+                    ttl += f"\nband {r['band']['width_mm']:.1f} mm"
+                ax.set_title(ttl, fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(RES, "fem_dem_biaxial_contours.png"), dpi=110)
+    write_md(runs, spreads, strains)
+
+
+def write_md(runs, spreads, strains):
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
+    L = []
+    L.append("# FEM x DEM example (d): plane-strain biaxial compression, local against nonlocal, three meshes\n")
+    L.append(f"Seed §2.3.5 (Figs. 2.15-2.19). Produced by `/usr/bin/python3 scripts/fem_dem_biaxial.py` at commit "
+             f"`{commit}` (the runs of `prm/fem_dem_biaxial.prm`, outputs in `out-fem-dem/biaxial/`); "
+             "numbers: `results/fem_dem_biaxial.csv`, curves: `results/fem_dem_biaxial_curves.csv`, plots: "
+             "`results/fem_dem_biaxial.png` (q against axial strain), `results/fem_dem_biaxial_contours.png` "
+             "(compressive vertical strain per element).\n")
+    any_run = next(iter(runs.values()))
+    mt = any_run["s"]["metrics"]
+    L.append("## Set-up\n")
+    L.append(f"- 40 mm x 105 mm x 5 mm, one one-point hex through the thickness (plane strain: u_z = 0, the two z faces tied), "
+             f"scene `fem dem biaxial`; every point a DEM cell of **{mt.get('grains', '?')} grains** (0.8-1.0 mm, generated "
+             "at 416 kPa; the cell is 4.1 mm across, which bounds its compression at about 20 % before it is thinner than three "
+             "contact cut-offs).")
+    L.append("- Top: u_y prescribed (displacement control, half-cosine velocity ramp), u_x free. Sides: the constant "
+             "confining pressure p0 = 416 kPa as follower-in-y nodal forces. **Bottom (asymmetric, ours; the seed shows it "
+             "only in a figure): u_y = 0 everywhere, u_x = 0 on the left half (rough), free on the right half (smooth).** "
+             "A bottom with only one corner pinned would let the homogeneous field meet every condition, and identical cells "
+             "would never localize.")
+    L.append(f"- Meshes: " + ", ".join(f"{m} {nx} x {ny} ({1e3 * W / nx:.2f} x {1e3 * H / ny:.2f} mm, {nx * ny} points)"
+                                        for m, nx, ny in MESHES) + ". All element sizes are below R = 6.75 mm: the "
+             "`nonlocal strain increment` refuses an R with no neighbour within it, so the 10 mm elements of a 4 x 10 mesh "
+             "cannot be run nonlocal with the seed's 2R = 13.5 mm.")
+    L.append(f"- Coarse mass scaling x{mt['mass_scaling']:g}, time step 0.9 x the critical step of each mesh, no coarse damping; "
+             f"loading time {mt['loading_time']:g} s = {mt['loading_time_in_axial_periods']:.1f} axial periods of the column "
+             f"(4 H / c_p with the probed P-wave modulus), to {100 * mt['final_axial_strain']:.1f} % axial strain.")
+    L.append("- **Nonlocal:** the decorator `nonlocal strain increment` (seed eq. 2.58) around `rve-driven`, R = 6.75 mm "
+             "(2R = 13.5 mm), **Gaussian kernel with l = R/2 = 3.375 mm** (`Gaussian length`, new) instead of the default "
+             "l = R/3. With l = R/3 the average is nearly the identity on meshes this machine affords (median self weight "
+             "below; a neighbour 5 mm away gets exp(-(5/2.25)^2) = 0.007 of the self weight), so the local and nonlocal runs "
+             "would be the same run. The bell kernel is refused by its own growth on the explicit path (README, wave bar).\n")
+    L.append("Weights of the nonlocal average on the three meshes (normalized weight matrix, from this script):\n")
+    L.append("| mesh | kernel | smallest eigenvalue | median self weight |\n|---|---|---|---|")
+    for m, name, ev, sw in kernel_spectrum():
+        L.append(f"| {m} | Gaussian l = {name} | {ev:+.3f} | {sw:.3f} |")
+    L.append("")
+    L.append("## Runs\n")
+    L.append("| mesh | regularization | points | dt (ms) | steps | peak q (kPa) | at strain (%) | final strain (%) | "
+             "band width (mm) | band elements | band max/mean | DEM steps | wall (s) | top-bottom mismatch | stopped early |")
+    L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for (m, reg), r in runs.items():
+        mt = r["s"]["metrics"]
+        b = r["band"]
+        L.append(f"| {m} | {reg} | {r['nx'] * r['ny']} | {1e3 * mt['time_step']:.3f} | {mt['steps']} | {r['peak_q'] / 1e3:.0f} | "
+                 f"{100 * r['peak_strain']:.2f} | {100 * r['c']['axial_strain'][-1]:.2f} | {b['width_mm']:.1f} | "
+                 f"{b['zone_elements']} | {b['max_over_mean']:.2f} | {mt['dem_steps']:.3g} | {r['wall']:.0f} | "
+                 f"{mt['max_top_bottom_mismatch_after_ramp']:.3f} | {mt['stopped_early']} |")
+    L.append("")
+    L.append("## Post-peak spread across the three meshes\n")
+    L.append("(max - min) / mean of q (5-row moving mean of (q_top + q_bottom) / 2) at fixed axial strains past the latest "
+             "peak + 0.5 %:\n")
+    L.append("| axial strain (%) | local: q coarse / medium / fine (kPa) | local spread | nonlocal: q (kPa) | nonlocal spread |")
+    L.append("|---|---|---|---|---|")
+    loc = {e: (v, s) for e, v, s in spreads.get("local", [])}
+    nlo = {e: (v, s) for e, v, s in spreads.get("nonlocal", [])}
+    for e in strains:
+        a = loc.get(e)
+        b = nlo.get(e)
+        fa = (" / ".join(f"{x / 1e3:.0f}" for x in a[0]), f"{100 * a[1]:.1f} %") if a else ("-", "-")
+        fb = (" / ".join(f"{x / 1e3:.0f}" for x in b[0]), f"{100 * b[1]:.1f} %") if b else ("-", "-")
+        L.append(f"| {100 * e:.1f} | {fa[0]} | {fa[1]} | {fb[0]} | {fb[1]} |")
+    ml = np.mean([s for _, _, s in spreads.get("local", [])]) if spreads.get("local") else np.nan
+    mn = np.mean([s for _, _, s in spreads.get("nonlocal", [])]) if spreads.get("nonlocal") else np.nan
+    L.append(f"| **mean** | | **{100 * ml:.1f} %** | | **{100 * mn:.1f} %** |\n")
+    L.append("## Band width per mesh\n")
+    L.append("The band: elements whose increment of -eps_yy from the peak snapshot to the last exceeds twice its specimen "
+             "mean; width = band area / band length, length = sqrt(12 x the largest second moment of the band's element "
+             "centres). It cannot be less than about one element.\n")
+    L.append("A second measure for a diffuse zone: the elements above half-way from the mean to the maximum "
+             "increment, the same area / length; its angle is that of the zone's long axis from the x axis (0: horizontal).\n")
+    L.append("| regularization | measure | " + " | ".join(f"{m} ({1e3 * W / nx:.1f} mm el.)" for m, nx, _ in MESHES) +
+             " | spread |")
+    L.append("|---|---|---|---|---|---|")
+    for reg in REGS:
+        for tag, label in [("", "> 2 x mean"), ("half_", "> (mean + max) / 2")]:
+            ws = [runs[(m, reg)]["band"][tag + "width_mm"] if (m, reg) in runs else np.nan for m, _, _ in MESHES]
+            ns = [runs[(m, reg)]["band"][tag + "zone_elements"] if (m, reg) in runs else 0 for m, _, _ in MESHES]
+            an = [runs[(m, reg)]["band"][tag + "angle_deg"] if (m, reg) in runs else np.nan for m, _, _ in MESHES]
+            good = [x for x in ws if not np.isnan(x)]
+            sp = (max(good) - min(good)) / np.mean(good) if len(good) == 3 else np.nan
+            L.append(f"| {reg} | {label} | " + " | ".join(f"{x:.1f} mm ({n} el., {a:.0f} deg)" for x, n, a in zip(ws, ns, an)) +
+                     f" | {100 * sp:.0f} % |")
+    L.append("")
+    L.append("PLACEHOLDER_DISCUSSION\n")
+    text = "\n".join(L)
+    md = os.path.join(RES, "fem_dem_biaxial.md")
+    # keep a hand-written discussion (between the markers) across re-analyses
+    if os.path.exists(md):
+        old = open(md).read()
+        if "<!-- discussion -->" in old:
+            disc = old[old.index("<!-- discussion -->"):old.index("<!-- /discussion -->") + len("<!-- /discussion -->")]
+            text = text.replace("PLACEHOLDER_DISCUSSION", disc)
+    text = text.replace("PLACEHOLDER_DISCUSSION", "<!-- discussion -->\n(discussion to be written)\n<!-- /discussion -->")
+    open(md, "w").write(text + "\n")
+    print(text)
+
+
+if __name__ == "__main__":
+    args = sys.argv[1:]
+    extra = args[args.index("--") + 1:] if "--" in args else []
+    fine = None
+    if "--fine-final-strain" in args:
+        fine = float(args[args.index("--fine-final-strain") + 1])
+    if "--analyse" not in args:
+        run_all(extra, fine)
+    analyse()
