@@ -146,7 +146,9 @@ def kernel_spectrum():
             w = np.where(r < R, np.exp(-(r / ell) ** 2), 0.0)
             dsum = w.sum(1)
             S = w / np.sqrt(dsum[:, None] * dsum[None])
-            rows.append((mesh, name, np.linalg.eigvalsh(S).min(), np.median(np.diag(w) / dsum)))
+            cb = np.array([(-1.0) ** (i + j) for j in range(ny) for i in range(nx)])
+            seen = np.abs((w / dsum[:, None]) @ cb).mean()  # a checkerboard increment as the cells see it
+            rows.append((mesh, name, np.linalg.eigvalsh(S).min(), np.median(np.diag(w) / dsum), seen))
     return rows
 
 
@@ -282,8 +284,9 @@ def write_md(runs, spreads, strains):
              f"scene `fem dem biaxial`; every point a DEM cell of **{mt.get('grains', '?')} grains** (0.8-1.0 mm, generated "
              "at 416 kPa; the cell is 4.1 mm across, which bounds its compression at about 20 % before it is thinner than three "
              "contact cut-offs).")
-    L.append("- Top: u_y prescribed (displacement control, half-cosine velocity ramp), u_x free. Sides: the constant "
-             "confining pressure p0 = 416 kPa as follower-in-y nodal forces. **Bottom (asymmetric, ours; the seed shows it "
+    L.append("- Top: u_y prescribed (displacement control) at one velocity from the start, every node starting with the "
+             "homogeneous solution's vertical velocity -v y / H (`Ramp time = 0`: no wave runs down from the top), u_x free. "
+             "Sides: the constant confining pressure p0 = 416 kPa as nodal forces over the reference tributary lengths. **Bottom (asymmetric, ours; the seed shows it "
              "only in a figure): u_y = 0 everywhere, u_x = 0 on the left half (rough), free on the right half (smooth).** "
              "A bottom with only one corner pinned would let the homogeneous field meet every condition, and identical cells "
              "would never localize.")
@@ -300,9 +303,10 @@ def write_md(runs, spreads, strains):
              "below; a neighbour 5 mm away gets exp(-(5/2.25)^2) = 0.007 of the self weight), so the local and nonlocal runs "
              "would be the same run. The bell kernel is refused by its own growth on the explicit path (README, wave bar).\n")
     L.append("Weights of the nonlocal average on the three meshes (normalized weight matrix, from this script):\n")
-    L.append("| mesh | kernel | smallest eigenvalue | median self weight |\n|---|---|---|---|")
-    for m, name, ev, sw in kernel_spectrum():
-        L.append(f"| {m} | Gaussian l = {name} | {ev:+.3f} | {sw:.3f} |")
+    L.append("| mesh | kernel | smallest eigenvalue | median self weight | a checkerboard increment as the cells see it |\n"
+             "|---|---|---|---|---|")
+    for m, name, ev, sw, cbs in kernel_spectrum():
+        L.append(f"| {m} | Gaussian l = {name} | {ev:+.3f} | {sw:.3f} | {cbs:.3f} |")
     L.append("")
     L.append("## Runs\n")
     L.append("| mesh | regularization | points | dt (ms) | steps | peak q (kPa) | at strain (%) | final strain (%) | "
