@@ -21,6 +21,11 @@ namespace fracas
         s.regularized = rho;
       else if (a == 1.) // none, or a nonlocal point with unit self weight: x = rho + c
         s.regularized = rho + c;
+      else if (a <= 0. && a * (k0 - rho) - c >= 0.)
+        // Only the over-nonlocal operator (a = 1 - m + m alpha*_II <= 0 for m > 1): g(k0) >= 0,
+        // the regularized softening strain a k_s + c is <= 0. It is taken as zero: the point
+        // stays at the peak of the law (k_h = k0), no "hardening" above it.
+        s.regularized = k0;
       else // rho > k0: g(k0) = a (k0 - rho) - c < 0, the root lies past the peak
         {
           const auto g = [&](const double x) { return x - (1. - a) * hardening(x) - a * rho - c; };

@@ -140,6 +140,12 @@ namespace fracas
                       "R (m) of the bell kernel (seed eq. 4.41) of 'staggered nonlocal': the "
                       "softening strains of the quadrature points within R are averaged; must "
                       "be positive with that regularization.");
+    prm.declare_entry("Over-nonlocal factor", "1", Double(),
+                      "m of the over-nonlocal mixture (Vermeer & Brinkgreve 1994; Jirasek & "
+                      "Rolshoven 2003) for 'staggered nonlocal': the law is driven by ]k_s[ = "
+                      "(1 - m) k_s + m <k_s> (k_s the point's own softening strain, <k_s> its "
+                      "nonlocal average, eq. 4.45) instead of <k_s>. 1 (the default): the seed's "
+                      "operator. A deviation from the seed for m > 1 (at most 10); dimensionless.");
     prm.declare_entry("Tangent", "secant", Selection("secant|numerical consistent"),
                       "Tangent for implicit solvers: 'secant' (the damaged stiffness W W L of eq. "
                       "4.16, consistent only while undamaged or with isotropic damage inside the "
@@ -273,6 +279,18 @@ namespace fracas
     // Checked in nonlocal_request(), i.e. when a mesh asks for the operator: a material point
     // alone (unit tests) may run the nonlocal hook without a radius.
     nonlocal_radius = prm.get_double("Nonlocal radius");
+    p.over_nonlocal_factor = prm.get_double("Over-nonlocal factor");
+    require(std::isfinite(p.over_nonlocal_factor) && p.over_nonlocal_factor >= 1. &&
+              p.over_nonlocal_factor <= 10.,
+            path + "Over-nonlocal factor",
+            "must lie in [1, 10] (1: the seed's nonlocal average; m > 1 mixes (1 - m) of the "
+            "point's own softening strain with m of the average), got " +
+              prm.get("Over-nonlocal factor"));
+    require(p.over_nonlocal_factor == 1. ||
+              p.regularization == damage::Regularization::staggered_nonlocal,
+            path + "Over-nonlocal factor",
+            "acts only with Regularization = staggered nonlocal (got Regularization = " + reg +
+              "); leave it at 1");
     p.numerical_tangent = prm.get("Tangent") == "numerical consistent";
     p.residual_stiffness = prm.get_double("Residual stiffness");
     p.implex             = prm.get("Stress integration") == "impl-ex";

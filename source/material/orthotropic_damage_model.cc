@@ -325,6 +325,15 @@ namespace fracas
           a = committed[nonlocal_self_weight];
           for (int i = 0; i < 3; ++i)
             c[i] = committed[nonlocal_neighbour_share + i];
+          // Over-nonlocal mixture (1 - m) k_s + m <k_s> (Vermeer & Brinkgreve 1994; Jirasek &
+          // Rolshoven 2003; not in the seed): a = 1 - m + m alpha*_II, c = m share. Skipped for
+          // m = 1, the seed's operator, so that its results keep their bits.
+          const double m = prm.over_nonlocal_factor;
+          if (m != 1.)
+            {
+              a = 1. - m + m * a;
+              c *= m;
+            }
         }
 
       // Effective softening strain per material axis (eqs. 4.34-4.38).

@@ -40,7 +40,9 @@ namespace fracas
     };
 
     /** Split the point's own effective strain rho (> 0) along one axis with onset k0 and
-        failure k1 under the operator ]k_s[ = a k_s + c (a > 0, c >= 0). */
+        failure k1 under the operator ]k_s[ = a k_s + c (c >= 0; a > 0, or a <= 0 for the
+        over-nonlocal operator, where a k_s + c <= 0 gives x = k0, the peak, and otherwise the
+        root past the peak, g being increasing there for every a <= 1). */
     SofteningSplit split_effective_strain(const DamageLaw &law, double rho, double k0, double k1,
                                           double a, double c);
   } // namespace damage

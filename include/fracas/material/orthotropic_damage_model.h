@@ -29,6 +29,9 @@
 // (1, 0) are the local model; the values are copied into the updated state unchanged. The share
 // acts only along axes whose own radius has passed the onset (gate: effective_softening_strain.h).
 // The softening strains a neighbour contributes are state[softening + #] (0 before its onset).
+// Optional over-nonlocal mixture (OrthotropicDamageParameters::over_nonlocal_factor m, not in the
+// seed): ]k_s[ = (1 - m) k_s + m <k_s>, i.e. a = 1 - m + m alpha*_II, c = m share; m = 1 is the
+// seed's operator above.
 #include <fracas/material/damage_law.h>
 #include <fracas/material/orthotropic_elasticity.h>
 #include <fracas/material/rescaling.h>
@@ -91,6 +94,16 @@ namespace fracas
           variables are capped at 1 - residual_stiffness, so that an implicit tangent stays
           regular. 0 (the default) is the model of the seed. */
       double           residual_stiffness = 0.;
+      /** Over-nonlocal factor m of the staggered nonlocal operator (issue 5; Vermeer &
+          Brinkgreve 1994, Jirasek & Rolshoven 2003; a deviation from the seed, whose operator
+          is m = 1): the regularized softening strain is
+            ]k_s[ = (1 - m) k_s + m <k_s> = (1 - m + m alpha*_II) k_s + m share,
+          i.e. a = 1 - m + m alpha*_II and c = m share in the affine operator a k_s + c
+          (effective_softening_strain.h). m = 1 (the default) is the seed's operator, evaluated
+          by the same expressions as before; m > 1 makes a <= 0 possible (a small self weight),
+          where a regularized softening strain below zero is taken as zero (the point stays at
+          the peak of the law). Used only with Regularization::staggered_nonlocal. */
+      double           over_nonlocal_factor = 1.;
       /** IMPL-EX (Oliver, Huespe & Cante 2008; issue 5): the stress of a step uses damage
           variables extrapolated linearly in the pseudo time from the last two committed steps,
           w~ = w_n + (dt_{n+1} / dt_n) (w_n - w_{n-1}), never below w_n, capped like w, in the
