@@ -146,6 +146,12 @@ namespace fracas
                       "(1 - m) k_s + m <k_s> (k_s the point's own softening strain, <k_s> its "
                       "nonlocal average, eq. 4.45) instead of <k_s>. 1 (the default): the seed's "
                       "operator. A deviation from the seed for m > 1 (at most 10); dimensionless.");
+    prm.declare_entry("Averaged softening strain cap", "none", Selection("none|failure strain"),
+                      "For 'staggered nonlocal': 'failure strain' caps the softening strain a "
+                      "point passes on to its neighbours' averages at the failure strain of the "
+                      "axis (its own update keeps its uncapped value), so that the straining of a "
+                      "failed, stress-free point no longer damages its neighbours. 'none' (the "
+                      "default): the seed's field. A deviation from the seed.");
     prm.declare_entry("Tangent", "secant", Selection("secant|numerical consistent"),
                       "Tangent for implicit solvers: 'secant' (the damaged stiffness W W L of eq. "
                       "4.16, consistent only while undamaged or with isotropic damage inside the "
@@ -291,6 +297,11 @@ namespace fracas
             path + "Over-nonlocal factor",
             "acts only with Regularization = staggered nonlocal (got Regularization = " + reg +
               "); leave it at 1");
+    p.cap_averaged_softening = prm.get("Averaged softening strain cap") == "failure strain";
+    require(!p.cap_averaged_softening || p.regularization == damage::Regularization::staggered_nonlocal,
+            path + "Averaged softening strain cap",
+            "acts only with Regularization = staggered nonlocal (got Regularization = " + reg +
+              "); leave it at none");
     p.numerical_tangent = prm.get("Tangent") == "numerical consistent";
     p.residual_stiffness = prm.get_double("Residual stiffness");
     p.implex             = prm.get("Stress integration") == "impl-ex";

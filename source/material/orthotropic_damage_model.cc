@@ -354,6 +354,12 @@ namespace fracas
           for (int i = 1; i < 3; ++i)
             state[softening + i] = state[softening];
         }
+      // Optional cap of the field the neighbours average (cap_averaged_softening): at most the
+      // failure strain of the axis; the point's own split above used the uncapped k_s.
+      if (prm.cap_averaged_softening)
+        for (int i = 0; i < 3; ++i)
+          state[softening + i] =
+            std::min(state[softening + i], prm.isotropic ? prm.failure[0] : prm.failure[i]);
       for (int i = 0; i < 3; ++i)
         {
           state[radius + i]      = rho[i];

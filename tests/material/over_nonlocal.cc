@@ -5,6 +5,8 @@
 // effective_softening_strain.h. Checks: m = 1 (set or left at its default) is the seed's operator
 // bit for bit; m > 1 is the formula; a <= 0 (small self weight) keeps the point at the peak while
 // a k_s + c <= 0 and solves g(x) = 0 past it otherwise; bad m is refused naming the parameter.
+// Also the optional cap on the averaged field ('Averaged softening strain cap = failure strain'):
+// the point itself is unchanged, the softening strain it passes on is min(k_s, k1).
 #define BOOST_TEST_MODULE material_over_nonlocal
 #include <boost/test/unit_test.hpp>
 
@@ -228,6 +230,38 @@ BOOST_AUTO_TEST_CASE(negative_self_coefficient)
   BOOST_TEST(nb_over.s(Model::damage_variable) > nb_seed.s(Model::damage_variable));
 }
 
+// The cap on the averaged field: 'none' is the default bit for bit; 'failure strain' leaves the
+// point's own update (stress, damage, regularized strain) bit-identical and passes on
+// min(k_s, k1) (the history goes to an own strain of 0.06 < k1 and, with a large share, the
+// point's own k_s beyond k1 below).
+BOOST_AUTO_TEST_CASE(averaged_softening_cap)
+{
+  auto  m_default = make(beam);
+  auto  m_none    = make(beam + "set Averaged softening strain cap = none\n");
+  auto  m_cap     = make(beam + "set Averaged softening strain cap = failure strain\n");
+  Point pd(*m_default), pn(*m_none), pc(*m_cap);
+  std::vector<double> e = history();
+  for (int k = 1; k <= 20; ++k)
+    e.push_back(0.06 + 0.3 * k / 20.); // own strain to 0.36 > k1
+  unsigned int n_capped = 0;
+  for (unsigned int k = 0; k < e.size(); ++k)
+    {
+      const auto sd = pd.step(e[k], 0.05, share_of(k)).stress[0];
+      pn.step(e[k], 0.05, share_of(k));
+      const auto sc = pc.step(e[k], 0.05, share_of(k)).stress[0];
+      BOOST_TEST(pd.committed == pn.committed); // 'none' is the default, bit for bit
+      BOOST_TEST(sc == sd);                     // the point itself is unchanged
+      for (unsigned int d = 0; d < 3; ++d)
+        BOOST_TEST(pc.s(Model::damage_variable + d) == pd.s(Model::damage_variable + d));
+      BOOST_TEST(pc.s(Model::regularized) == pd.s(Model::regularized));
+      BOOST_TEST(pc.s(Model::softening) == std::min(pd.s(Model::softening), k1)); // what neighbours average
+      if (pd.s(Model::softening) > k1)
+        ++n_capped;
+    }
+  BOOST_TEST(n_capped > 5u);
+  BOOST_TEST(pc.s(Model::softening) == k1);
+}
+
 BOOST_AUTO_TEST_CASE(bad_factor_refused)
 {
   const std::string name = "Material model/Orthotropic damage/Over-nonlocal factor";
@@ -251,4 +285,14 @@ BOOST_AUTO_TEST_CASE(bad_factor_refused)
                             "set Over-nonlocal factor = 2\n")); // only with staggered nonlocal
   BOOST_CHECK_NO_THROW(make(beam + "set Over-nonlocal factor = 2\n"));
   BOOST_CHECK_NO_THROW(make(beam + "set Over-nonlocal factor = 10\n"));
+  // the cap, likewise, only with staggered nonlocal
+  try
+    {
+      make(beam + "set Regularization = none\nset Averaged softening strain cap = failure strain\n");
+      BOOST_FAIL("cap without staggered nonlocal not refused");
+    }
+  catch (const InputError &e)
+    {
+      BOOST_TEST(e.parameter() == "Material model/Orthotropic damage/Averaged softening strain cap");
+    }
 }

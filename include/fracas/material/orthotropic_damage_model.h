@@ -104,6 +104,14 @@ namespace fracas
           where a regularized softening strain below zero is taken as zero (the point stays at
           the peak of the law). Used only with Regularization::staggered_nonlocal. */
       double           over_nonlocal_factor = 1.;
+      /** Cap on the softening strain a point passes on to its neighbours (issue 5, session 6; not
+          in the seed): with it, state[softening + #] (the field the staggered nonlocal operator
+          averages) is min(k_s#, ^1k'_#), the failure strain of the axis, while the point's own
+          update uses its uncapped k_s. A failed point is stress free, and its further straining
+          (an opening, or a spurious mode of a cell without stiffness) then no longer enters the
+          average of its neighbours. false (the default): the seed's field. Only with
+          Regularization::staggered_nonlocal. */
+      bool             cap_averaged_softening = false;
       /** IMPL-EX (Oliver, Huespe & Cante 2008; issue 5): the stress of a step uses damage
           variables extrapolated linearly in the pseudo time from the last two committed steps,
           w~ = w_n + (dt_{n+1} / dt_n) (w_n - w_{n-1}), never below w_n, capped like w, in the
