@@ -28,6 +28,17 @@ namespace fracas::femdem
     return {{"x_min", 0}, {"x_max", 1}, {"y_min", 2}, {"y_max", 3}, {"z_min", 4}, {"z_max", 5}};
   }
 
+  DofCoordinates dof_coordinates(const SolidProblem<3> &P, const MPI_Comm comm)
+  {
+    DofCoordinates d{VectorType(P.owned_dofs, comm), VectorType(P.owned_dofs, comm),
+                     VectorType(P.owned_dofs, comm), VectorType(P.owned_dofs, comm)};
+    P.interpolate_nodal([](const dealii::Point<3> &x) { return dealii::Tensor<1, 3>({x[0], x[0], x[0]}); }, d.x);
+    P.interpolate_nodal([](const dealii::Point<3> &x) { return dealii::Tensor<1, 3>({x[1], x[1], x[1]}); }, d.y);
+    P.interpolate_nodal([](const dealii::Point<3> &x) { return dealii::Tensor<1, 3>({x[2], x[2], x[2]}); }, d.z);
+    P.interpolate_nodal([](const dealii::Point<3> &) { return dealii::Tensor<1, 3>({0., 1., 2.}); }, d.component);
+    return d;
+  }
+
   double ramped_displacement(const double t, const double v0, const double t_r)
   {
     if (t_r <= 0.)

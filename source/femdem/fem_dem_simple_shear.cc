@@ -136,11 +136,8 @@ namespace fracas::femdem
 
     // ---- node groups: column (x = W tied to x = 0), row of nodes, component; z = 0 and z = T tied
     const double hx = width / nx, hy = height / ny;
-    VectorType   px(P.owned_dofs, comm), py(P.owned_dofs, comm), pz(P.owned_dofs, comm), comp(P.owned_dofs, comm);
-    P.interpolate_nodal([](const dealii::Point<3> &x) { return dealii::Tensor<1, 3>({x[0], x[0], x[0]}); }, px);
-    P.interpolate_nodal([](const dealii::Point<3> &x) { return dealii::Tensor<1, 3>({x[1], x[1], x[1]}); }, py);
-    P.interpolate_nodal([](const dealii::Point<3> &x) { return dealii::Tensor<1, 3>({x[2], x[2], x[2]}); }, pz);
-    P.interpolate_nodal([](const dealii::Point<3> &) { return dealii::Tensor<1, 3>({0., 1., 2.}); }, comp);
+    const DofCoordinates coords = dof_coordinates(P, comm);
+    const VectorType    &px = coords.x, &py = coords.y, &pz = coords.z, &comp = coords.component;
     const unsigned        n_local = px.locally_owned_size();
     const unsigned        n_nodes = nx * (ny + 1), ng = 3 * n_nodes;
     std::vector<unsigned> group(n_local), member(n_local), node_index(n_local);

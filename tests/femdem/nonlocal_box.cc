@@ -10,6 +10,8 @@
 
 #include <deal.II/base/mpi.h>
 
+#include "femdem_test_support.h"
+
 #include <fracas/core/driver.h>
 #include <fracas/core/input_error.h>
 #include <fracas/core/json.h>
@@ -26,39 +28,9 @@ using namespace fracas;
 
 namespace
 {
-  struct Mpi
-  {
-    Mpi()
-    {
-      static dealii::Utilities::MPI::MPI_InitFinalize mpi(boost::unit_test::framework::master_test_suite().argc,
-                                                          boost::unit_test::framework::master_test_suite().argv, 1);
-    }
-  };
-  BOOST_TEST_GLOBAL_FIXTURE(Mpi);
-
-  using Columns = std::map<std::string, std::vector<double>>;
-  Columns read_csv(const std::string &file)
-  {
-    std::ifstream            in(file);
-    std::string              line, h;
-    std::getline(in, line);
-    std::vector<std::string> names;
-    std::istringstream       hs(line);
-    while (std::getline(hs, h, ','))
-      names.push_back(h);
-    Columns cols;
-    while (std::getline(in, line))
-      {
-        std::istringstream ls(line);
-        std::string        v;
-        for (const auto &n : names)
-          {
-            std::getline(ls, v, ',');
-            cols[n].push_back(v.empty() ? NAN : std::stod(v));
-          }
-      }
-    return cols;
-  }
+  BOOST_TEST_GLOBAL_FIXTURE(femdem_test::MpiFixture);
+  using femdem_test::Columns;
+  using femdem_test::read_csv;
 
   void run(const std::string &text, const std::string &dir, Json &summary)
   {

@@ -9,6 +9,8 @@
 
 #include <deal.II/base/mpi.h>
 
+#include "femdem_test_support.h"
+
 #include <fracas/core/driver.h>
 #include <fracas/core/json.h>
 #include <fracas/femdem/fem_dem_rod.h>
@@ -23,15 +25,7 @@ using namespace fracas;
 
 namespace
 {
-  struct Mpi
-  {
-    Mpi()
-    {
-      static dealii::Utilities::MPI::MPI_InitFinalize mpi(boost::unit_test::framework::master_test_suite().argc,
-                                                          boost::unit_test::framework::master_test_suite().argv, 1);
-    }
-  };
-  BOOST_TEST_GLOBAL_FIXTURE(Mpi);
+  BOOST_TEST_GLOBAL_FIXTURE(femdem_test::MpiFixture);
 
   /** Runs the scene on prm text; returns rod.csv as columns. */
   std::map<std::string, std::vector<double>> run(const std::string &text, const std::string &dir, Json &summary)

@@ -42,6 +42,14 @@ namespace fracas::femdem
     unsigned nx, ny;
   };
 
+  /** Every owned dof's node coordinates and component, as vectors on the owned dofs (x, y, z of the
+      node, and 0 / 1 / 2): what a block scene sorts its dofs into node groups by. */
+  struct DofCoordinates
+  {
+    VectorType x, y, z, component;
+  };
+  DofCoordinates dof_coordinates(const SolidProblem<3> &P, MPI_Comm comm);
+
   /** A prescribed displacement whose velocity rises by a half cosine over t_r to v0, then stays. */
   double ramped_displacement(double t, double v0, double t_r);
 
