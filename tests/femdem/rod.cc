@@ -25,7 +25,8 @@ using namespace fracas;
 
 namespace
 {
-  BOOST_TEST_GLOBAL_FIXTURE(femdem_test::MpiFixture);
+  using femdem_test::MpiFixture;
+  BOOST_TEST_GLOBAL_FIXTURE(MpiFixture);
 
   /** Runs the scene on prm text; returns rod.csv as columns. */
   std::map<std::string, std::vector<double>> run(const std::string &text, const std::string &dir, Json &summary)

@@ -29,7 +29,8 @@ using namespace fracas;
 
 namespace
 {
-  BOOST_TEST_GLOBAL_FIXTURE(femdem_test::MpiFixture);
+  using femdem_test::MpiFixture;
+  BOOST_TEST_GLOBAL_FIXTURE(MpiFixture);
   using femdem_test::Columns;
   using femdem_test::read_csv;
 
