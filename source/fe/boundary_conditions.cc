@@ -98,7 +98,7 @@ namespace fracas
     prm.declare_entry("Traction", "", Anything(),
                       "Traction vector in Pa, ramped over 'Ramp time', e.g. 'top: 0, -1e6'.");
     prm.declare_entry("Hinged plate", "", Anything(),
-                      "Rigid plates on a hinge (issue 5; quasi-static newton only, one MPI rank, "
+                      "Rigid plates on a hinge (issue 5; quasi-static newton only, "
                       "2D): each connected piece of the boundary keeps the given displacement "
                       "component affine along the other axis, u_y(x) = a + b (x - x_c), with the "
                       "mean a prescribed (m, ramped like a prescribed displacement) and the "

@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -25,6 +26,11 @@ namespace fracas
   // s_j = (x_j - x_c) / (x_m - x_c): linear, so the Newton increment obeys du_j = s_j du_m
   // (implicit_constraints, setup_tangent) and the residual of the master is r_m + sum_j s_j r_j
   // (condense_hinged_plates), i.e. sum_j f_j (x_j - x_c) = 0 at equilibrium: no moment.
+  // Several MPI ranks: every rank gathers the faces of the hinged boundaries from all ranks
+  // (global dof indices, node coordinates and the kinematic kind of each component), so every
+  // rank builds the same plates; the master is chosen by geometry, so the plates do not depend
+  // on the dof numbering (one rank and two give the same constraints). The operations on the
+  // vectors below reduce each plate's master value and slave sums over the ranks.
   template <int dim>
   void SolidProblem<dim>::setup_hinged_plates(
     std::vector<Constraint>                                     &table,
@@ -37,12 +43,31 @@ namespace fracas
       any = any || bc.type == BoundaryCondition::Type::hinged;
     if (!any)
       return;
-    require(Utilities::MPI::n_mpi_processes(comm) == 1, p,
-            "hinged plates run on one MPI rank only (the master node of a plate would have to be "
-            "in the locally relevant set of every rank holding one of its nodes; not "
-            "implemented): run without mpirun, or use Fixed / Prescribed displacement");
     require(dim == 2, p, "hinged plates are implemented in 2D only");
-    std::map<unsigned int, int> used; // local dof -> plate (a node in two plates is refused)
+
+    // The kind and boundary condition of every relevant dof (ghosted from the owners' tables).
+    VectorType kind(owned_dofs, comm), which(owned_dofs, comm);
+    for (unsigned int j = 0; j < table.size(); ++j)
+      {
+        kind[owned_dofs.nth_index_in_set(j)]  = double(static_cast<int>(table[j].kind));
+        which[owned_dofs.nth_index_in_set(j)] = double(table[j].bc);
+      }
+    kind.compress(VectorOperation::insert);
+    which.compress(VectorOperation::insert);
+    VectorType kind_g(owned_dofs, relevant_dofs, comm), which_g(owned_dofs, relevant_dofs, comm);
+    kind_g  = kind;
+    which_g = which;
+
+    struct Node
+    {
+      Point<dim>                               x;
+      std::array<types::global_dof_index, dim> dofs;
+      std::array<int, dim>                     kind, bc;
+    };
+    // A node's key: its component-0 dof (global, unique per node).
+    std::map<types::global_dof_index, DofKind> kind_now; // kinds changed here (pins)
+    std::map<types::global_dof_index, int>     bc_now;
+    std::set<types::global_dof_index>          used;     // dofs of the plates made so far
     for (unsigned int b = 0; b < boundary_conditions.size(); ++b)
       {
         const BoundaryCondition &bc = boundary_conditions[b];
@@ -52,14 +77,9 @@ namespace fracas
         while (!bc.components[k])
           ++k;
         const unsigned int axis = 1 - k;
-        // Vertices of the boundary's faces, and union-find over the faces' vertex pairs.
-        std::map<unsigned int, std::pair<Point<dim>, std::array<types::global_dof_index, dim>>> vtx;
-        std::map<unsigned int, unsigned int> parent;
-        const auto find = [&](unsigned int v) {
-          while (parent[v] != v)
-            v = parent[v] = parent[parent[v]];
-          return v;
-        };
+        // This rank's boundary faces: per face, n_vertices, then per vertex its dofs, its
+        // coordinates, the kinds and the boundary conditions of its components.
+        std::vector<double> mine_faces;
         for (const auto &cell : dof_handler.active_cell_iterators())
           if (cell->is_locally_owned())
             for (const unsigned int f : cell->face_indices())
@@ -67,20 +87,59 @@ namespace fracas
                   cell->face(f)->boundary_id() == boundary_ids.at(bc.boundary))
                 {
                   const auto face = cell->face(f);
+                  mine_faces.push_back(face->n_vertices());
                   for (unsigned int v = 0; v < face->n_vertices(); ++v)
                     {
-                      const unsigned int id = face->vertex_index(v);
-                      std::array<types::global_dof_index, dim> dofs;
                       for (unsigned int d = 0; d < dim; ++d)
-                        dofs[d] = face->vertex_dof_index(v, d);
-                      vtx[id] = {face->vertex(v), dofs};
-                      if (parent.count(id) == 0)
-                        parent[id] = id;
+                        mine_faces.push_back(double(face->vertex_dof_index(v, d)));
+                      for (unsigned int d = 0; d < dim; ++d)
+                        mine_faces.push_back(face->vertex(v)[d]);
+                      for (unsigned int d = 0; d < dim; ++d)
+                        mine_faces.push_back(kind_g(face->vertex_dof_index(v, d)));
+                      for (unsigned int d = 0; d < dim; ++d)
+                        mine_faces.push_back(which_g(face->vertex_dof_index(v, d)));
                     }
-                  for (unsigned int v = 1; v < face->n_vertices(); ++v)
-                    parent[find(face->vertex_index(v))] = find(face->vertex_index(0));
                 }
-        std::map<unsigned int, std::vector<unsigned int>> pieces;
+        const auto all_faces = Utilities::MPI::all_gather(comm, mine_faces);
+
+        // Nodes and union-find over the faces' vertex pairs, the same on every rank.
+        std::map<types::global_dof_index, Node>                    vtx;
+        std::map<types::global_dof_index, types::global_dof_index> parent;
+        const auto find = [&](types::global_dof_index v) {
+          while (parent[v] != v)
+            v = parent[v] = parent[parent[v]];
+          return v;
+        };
+        for (const auto &faces : all_faces)
+          for (std::size_t i = 0; i < faces.size();)
+            {
+              const unsigned int              nv = static_cast<unsigned int>(faces[i++]);
+              std::vector<types::global_dof_index> keys;
+              for (unsigned int v = 0; v < nv; ++v)
+                {
+                  Node n;
+                  for (unsigned int d = 0; d < dim; ++d)
+                    n.dofs[d] = static_cast<types::global_dof_index>(faces[i++]);
+                  for (unsigned int d = 0; d < dim; ++d)
+                    n.x[d] = faces[i++];
+                  for (unsigned int d = 0; d < dim; ++d)
+                    n.kind[d] = static_cast<int>(faces[i++]);
+                  for (unsigned int d = 0; d < dim; ++d)
+                    n.bc[d] = static_cast<int>(faces[i++]);
+                  vtx[n.dofs[0]] = n;
+                  if (parent.count(n.dofs[0]) == 0)
+                    parent[n.dofs[0]] = n.dofs[0];
+                  keys.push_back(n.dofs[0]);
+                }
+              for (unsigned int v = 1; v < nv; ++v)
+                parent[find(keys[v])] = find(keys[0]);
+            }
+        const auto kind_of = [&](const types::global_dof_index g, const DofKind k0, const int b0) {
+          const auto it = kind_now.find(g);
+          return it != kind_now.end() ? std::make_pair(it->second, bc_now.at(g)) :
+                                        std::make_pair(k0, b0);
+        };
+        std::map<types::global_dof_index, std::vector<types::global_dof_index>> pieces;
         for (const auto &iv : vtx)
           pieces[find(iv.first)].push_back(iv.first);
         std::vector<HingedPlate> mine;
@@ -91,53 +150,75 @@ namespace fracas
             plate.component = k;
             plate.axis      = axis;
             double lo = 1e300, hi = -1e300;
-            for (const unsigned int id : piece.second)
+            for (const auto id : piece.second)
               {
-                lo = std::min(lo, vtx[id].first[axis]);
-                hi = std::max(hi, vtx[id].first[axis]);
+                lo = std::min(lo, vtx[id].x[axis]);
+                hi = std::max(hi, vtx[id].x[axis]);
               }
             plate.x_c = 0.5 * (lo + hi);
             require(hi - lo > 0., p, "a piece of boundary '" + bc.boundary + "' has no extent along the plate");
-            unsigned int m = piece.second[0], pin = piece.second[0];
-            for (const unsigned int id : piece.second)
+            auto m = piece.second[0], pin = piece.second[0];
+            for (const auto id : piece.second)
               {
-                if (vtx[id].first[axis] > vtx[m].first[axis])
+                if (vtx[id].x[axis] > vtx[m].x[axis])
                   m = id;
-                const double dp = std::abs(vtx[pin].first[axis] - plate.x_c),
-                             di = std::abs(vtx[id].first[axis] - plate.x_c);
+                const double dp = std::abs(vtx[pin].x[axis] - plate.x_c),
+                             di = std::abs(vtx[id].x[axis] - plate.x_c);
                 if (di < dp - 1e-12 * (hi - lo) ||
-                    (di < dp + 1e-12 * (hi - lo) && vtx[id].first[axis] < vtx[pin].first[axis]))
+                    (di < dp + 1e-12 * (hi - lo) && vtx[id].x[axis] < vtx[pin].x[axis]))
                   pin = id;
               }
-            plate.x_master = vtx[m].first[axis];
-            plate.master   = owned_dofs.index_within_set(vtx[m].second[k]);
-            for (const unsigned int id : piece.second)
+            plate.x_master      = vtx[m].x[axis];
+            plate.master_global = vtx[m].dofs[k];
+            plate.master        = owned_dofs.is_element(plate.master_global) ?
+                                    int(owned_dofs.index_within_set(plate.master_global)) :
+                                    -1;
+            for (const auto id : piece.second)
               {
-                const unsigned int j = owned_dofs.index_within_set(vtx[id].second[k]);
-                if (table[j].kind != DofKind::free)
+                const Node &n          = vtx[id];
+                const auto  g          = n.dofs[k];
+                const auto [kd, kb]    = kind_of(g, static_cast<DofKind>(n.kind[k]), n.bc[k]);
+                if (kd != DofKind::free)
                   throw InputError(p, "boundary '" + bc.boundary + "' shares a node with boundary '" +
-                                        boundary_conditions[table[j].bc].boundary +
+                                        boundary_conditions[kb].boundary +
                                         "', which constrains the same component");
-                require(used.count(j) == 0, p,
+                require(used.count(g) == 0, p,
                         "boundary '" + bc.boundary + "' shares a node with another hinged plate");
-                used[j] = int(hinged_plates.size() + mine.size());
-                const double d = vtx[id].first[axis] - plate.x_c;
+                used.insert(g);
+                const double d = n.x[axis] - plate.x_c;
+                const double s = d / (plate.x_master - plate.x_c);
+                if (id != m)
+                  plate.all_slaves.emplace_back(g, s);
+                if (!owned_dofs.is_element(g))
+                  continue;
+                const unsigned int j = owned_dofs.index_within_set(g);
                 plate.nodes.emplace_back(j, d);
                 if (id != m)
-                  plate.slaves.emplace_back(j, d / (plate.x_master - plate.x_c));
+                  plate.slaves.emplace_back(j, s);
                 reaction_dofs[bc.boundary][j] = k;
               }
             if (bc.pin_component >= 0)
               {
-                const unsigned int j = owned_dofs.index_within_set(vtx[pin].second[bc.pin_component]);
-                if (table[j].kind != DofKind::free && table[j].kind != DofKind::zero)
+                const Node &n       = vtx[pin];
+                const auto  g       = n.dofs[bc.pin_component];
+                const auto [kd, kb] = kind_of(g, static_cast<DofKind>(n.kind[bc.pin_component]),
+                                              n.bc[bc.pin_component]);
+                if (kd != DofKind::free && kd != DofKind::zero)
                   throw InputError(p, "the pin of boundary '" + bc.boundary +
                                         "' is at a node where boundary '" +
-                                        boundary_conditions[table[j].bc].boundary +
-                                        "' prescribes a value");
-                if (table[j].kind == DofKind::free)
-                  table[j] = Constraint{j, DofKind::zero, 0., int(b)};
-                reaction_dofs[bc.boundary][j] = bc.pin_component;
+                                        boundary_conditions[kb].boundary + "' prescribes a value");
+                if (kd == DofKind::free)
+                  {
+                    kind_now[g] = DofKind::zero;
+                    bc_now[g]   = int(b);
+                    if (owned_dofs.is_element(g))
+                      {
+                        const unsigned int j = owned_dofs.index_within_set(g);
+                        table[j]             = Constraint{j, DofKind::zero, 0., int(b)};
+                      }
+                  }
+                if (owned_dofs.is_element(g))
+                  reaction_dofs[bc.boundary][owned_dofs.index_within_set(g)] = bc.pin_component;
               }
             mine.push_back(std::move(plate));
           }
@@ -156,30 +237,55 @@ namespace fracas
   }
 
   template <int dim>
+  std::vector<double> SolidProblem<dim>::hinged_plate_masters(const VectorType &u) const
+  {
+    if (hinged_plates.empty()) // the same on every rank
+      return {};
+    std::vector<double> m(hinged_plates.size(), 0.);
+    for (unsigned int i = 0; i < hinged_plates.size(); ++i)
+      if (hinged_plates[i].master >= 0)
+        m[i] = u.begin()[hinged_plates[i].master];
+    std::vector<double> all(m.size());
+    Utilities::MPI::sum(m, comm, all); // one owner per master
+    return all;
+  }
+
+  template <int dim>
   void SolidProblem<dim>::apply_hinged_plates(
     VectorType &u, const std::function<double(const BoundaryCondition &)> &factor) const
   {
-    double *x = u.begin();
-    for (const auto &plate : hinged_plates)
+    if (hinged_plates.empty())
+      return;
+    const auto masters = hinged_plate_masters(u);
+    double    *x       = u.begin();
+    for (unsigned int i = 0; i < hinged_plates.size(); ++i)
       {
-        const BoundaryCondition &bc = boundary_conditions[plate.bc];
-        const double             a  = bc.value[plate.component] * factor(bc);
-        const double             um = x[plate.master];
+        const auto              &plate = hinged_plates[i];
+        const BoundaryCondition &bc    = boundary_conditions[plate.bc];
+        const double             a     = bc.value[plate.component] * factor(bc);
         for (const auto &[j, s] : plate.slaves)
-          x[j] = s * um + (1. - s) * a;
+          x[j] = s * masters[i] + (1. - s) * a;
       }
   }
 
   template <int dim>
   void SolidProblem<dim>::condense_hinged_plates(VectorType &r) const
   {
-    double *x = r.begin();
-    for (const auto &plate : hinged_plates)
-      for (const auto &[j, s] : plate.slaves)
+    if (hinged_plates.empty())
+      return;
+    std::vector<double> sums(hinged_plates.size(), 0.);
+    double             *x = r.begin();
+    for (unsigned int i = 0; i < hinged_plates.size(); ++i)
+      for (const auto &[j, s] : hinged_plates[i].slaves)
         {
-          x[plate.master] += s * x[j];
+          sums[i] += s * x[j];
           x[j] = 0.;
         }
+    std::vector<double> all(sums.size());
+    Utilities::MPI::sum(sums, comm, all);
+    for (unsigned int i = 0; i < hinged_plates.size(); ++i)
+      if (hinged_plates[i].master >= 0)
+        x[hinged_plates[i].master] += all[i];
   }
 
   template <int dim>
@@ -209,23 +315,32 @@ namespace fracas
   std::vector<double> SolidProblem<dim>::hinged_plate_values(const VectorType &u,
                                                              const VectorType &r) const
   {
-    std::vector<double> v;
+    // Per plate the sums n, sum d, sum u, sum d^2, sum d u and the moment sum r d, over the
+    // owned nodes, then over the ranks.
+    if (hinged_plates.empty())
+      return {};
+    std::vector<double> sums(6 * hinged_plates.size(), 0.);
     const double       *pu = u.begin(), *pr = r.begin();
-    for (const auto &plate : hinged_plates)
+    for (unsigned int i = 0; i < hinged_plates.size(); ++i)
+      for (const auto &[j, d] : hinged_plates[i].nodes)
+        {
+          double *s = &sums[6 * i];
+          s[0] += 1;
+          s[1] += d;
+          s[2] += pu[j];
+          s[3] += d * d;
+          s[4] += d * pu[j];
+          s[5] += pr[j] * d;
+        }
+    std::vector<double> all(sums.size());
+    Utilities::MPI::sum(sums, comm, all);
+    std::vector<double> v;
+    for (unsigned int i = 0; i < hinged_plates.size(); ++i)
       {
         // Rotation: least-squares slope of u_j over x_j - x_c (exact: u is affine on the plate).
-        double n = 0, sd = 0, su = 0, sdd = 0, sdu = 0, moment = 0;
-        for (const auto &[j, d] : plate.nodes)
-          {
-            n += 1;
-            sd += d;
-            su += pu[j];
-            sdd += d * d;
-            sdu += d * pu[j];
-            moment += pr[j] * d;
-          }
-        v.push_back((n * sdu - sd * su) / (n * sdd - sd * sd));
-        v.push_back(moment);
+        const double *s = &all[6 * i];
+        v.push_back((s[0] * s[4] - s[1] * s[2]) / (s[0] * s[3] - s[1] * s[1]));
+        v.push_back(s[5]);
       }
     return v;
   }
@@ -238,6 +353,7 @@ namespace fracas
   template void   SolidProblem<D>::condense_hinged_plates(VectorType &) const;                \
   template double SolidProblem<D>::hinged_plate_force_squares(const VectorType &) const;      \
   template std::vector<std::string> SolidProblem<D>::hinged_plate_columns() const;            \
+  template std::vector<double> SolidProblem<D>::hinged_plate_masters(const VectorType &) const; \
   template std::vector<double>      SolidProblem<D>::hinged_plate_values(const VectorType &,  \
                                                                     const VectorType &) const;
   FRACAS_HINGED_INSTANTIATE(2)

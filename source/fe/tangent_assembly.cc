@@ -53,17 +53,19 @@ namespace fracas
       if (flag_g(dof) != 0.)
         implicit_constraints.add_line(dof);
     // Hinged plates: du_j = s_j du_m (the increment of a slave follows its master; the mean is
-    // set into u by the integrator). One rank: every index is owned and relevant.
+    // set into u by the integrator). A rank writes the rows of the masters of its slaves.
+    IndexSet writable(relevant_dofs);
     for (const auto &plate : hinged_plates)
-      for (const auto &[j, s] : plate.slaves)
-        {
-          const auto dof = owned_dofs.nth_index_in_set(j);
-          implicit_constraints.add_line(dof);
-          implicit_constraints.add_entry(dof, owned_dofs.nth_index_in_set(plate.master), s);
-        }
+      for (const auto &[dof, s] : plate.all_slaves)
+        if (relevant_dofs.is_element(dof))
+          {
+            implicit_constraints.add_line(dof);
+            implicit_constraints.add_entry(dof, plate.master_global, s);
+            writable.add_index(plate.master_global);
+          }
     implicit_constraints.close();
 
-    TrilinosWrappers::SparsityPattern sp(owned_dofs, owned_dofs, relevant_dofs, comm);
+    TrilinosWrappers::SparsityPattern sp(owned_dofs, owned_dofs, writable, comm);
     DoFTools::make_sparsity_pattern(dof_handler, sp, implicit_constraints, false,
                                     Utilities::MPI::this_mpi_process(comm));
     sp.compress();

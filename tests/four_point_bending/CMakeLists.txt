@@ -10,5 +10,5 @@ fracas_add_script_test(regression_four_point_bending_implex ${CMAKE_CURRENT_SOUR
 fracas_add_script_test(regression_four_point_bending_opening ${CMAKE_CURRENT_SOURCE_DIR}/opening.py "regression;fast")
 # Hinged rigid plates (Boundary conditions/Hinged plate): no moment on any plate, the reactions
 # balance, the elastic stiffness converges with the mesh far better than with bonded rigid
-# plates; the explicit integrator, two ranks and a conflicting boundary are refused.
+# plates; the explicit integrator and a conflicting boundary are refused; 1, 2 and 3 ranks agree.
 fracas_add_script_test(regression_four_point_bending_hinged ${CMAKE_CURRENT_SOURCE_DIR}/hinged.py "regression;fast")

@@ -10,8 +10,9 @@ first damage needs about 80 N, this load is about 45 N).
      with the rigid bonded plates of the prm: the rigid plates converge at first order (coarse
      17 % too stiff, results/four_point_bending.md); the hinged plates must spread far less over
      the three meshes and lie closer to beam theory with shear (point loads and supports).
-(iii) Refusals: the explicit integrator, two MPI ranks, a hinged boundary that is also prescribed.
-(iv) Opening control through the cracking with hinged plates: no plate moment at any step."""
+(iii) Refusals: the explicit integrator, a hinged boundary that is also prescribed.
+(iv) Opening control through the cracking with hinged plates: no plate moment at any step.
+(v)  Several MPI ranks give the one-rank answer (a plate split between ranks included)."""
 import os
 import shutil
 import sys
@@ -130,7 +131,46 @@ rc, so, se, out = run(PRM, ["Boundary conditions/Hinged plate=load: y = -1e-5",
 check(rc == 2 and "Hinged plate" in so + se and "load" in so + se and not os.path.exists(out),
       "a hinged boundary that is also prescribed is refused, nothing written (rc=%d)" % rc)
 if shutil.which("mpirun"):
-    rc, so, se, out = run(PRM, HINGED + ONE_STEP, ranks=2, out=os.path.join(SCRATCH, "hinged_mpi"))
-    check(rc == 2 and "Hinged plate" in so + se and "one MPI rank" in so + se and not os.path.exists(out),
-          "two MPI ranks refused with exit 2 naming the parameter, nothing written (rc=%d)" % rc)
+    # (v) several ranks: the plates are gathered on every rank, so a plate split between ranks is
+    # one constraint. Fine mesh, 3 ranks (a loading plate's nodes lie on two ranks there): the
+    # elastic step gives the one-rank reactions and rotations; coarse mesh, 2 ranks, through the
+    # cracking to 0.25 mm with rescaling: the same load curve and dissipation.
+    def last(out, keys):
+        h, c = history(out)
+        return [c[k][-1] for k in keys]
+    keys = ["reaction_load_y", "reaction_support_left_y", "hinge_load_1_rotation", "hinge_support_right_rotation"]
+    runs = {}
+    for n in (1, 3):
+        rc, so, se, out = run(PRM, ["Scene/Four point bending/Mesh=fine"] + HINGED + ONE_STEP, ranks=n,
+                              out=os.path.join(SCRATCH, "hinged_fine_np%d" % n))
+        check(rc == 0, "fine mesh, hinged, %d rank(s) (rc=%d) %s" % (n, rc, se[-300:]))
+        runs[n] = last(out, keys) if rc == 0 else None
+    if None not in runs.values():
+        worst = max(abs(a - b) / abs(a) for a, b in zip(runs[1], runs[3]))
+        check(worst < 1e-9, "fine mesh, 3 ranks = 1 rank: reactions and plate rotations to %.1e (1e-9)" % worst)
+    CRACK = ["Boundary conditions/Fixed=", "Boundary conditions/Prescribed displacement=",
+                          "Boundary conditions/Hinged plate=load: y = -2.5e-4; support_left: y = 0, pin x; support_right: y = 0",
+                          "Material model/Orthotropic damage/Regularization=rescaling",
+                          "Time integrator/Quasi-static newton/Initial step=0.01",
+                          "Time integrator/Quasi-static newton/Maximum step=0.01", "Output/VTU frames=0"]
+    curves = {}
+    for n in (1, 2):
+        rc, so, se, out = run(PRM, CRACK, ranks=n, out=os.path.join(SCRATCH, "hinged_crack_np%d" % n))
+        check(rc == 0, "coarse mesh through the cracking, %d rank(s) (rc=%d) %s" % (n, rc, se[-300:]))
+        if rc == 0:
+            h, c = history(out)
+            curves[n] = (c["reaction_load_y"], c["dissipated"][-1])
+    if len(curves) == 2:
+        P1, P2 = curves[1][0], curves[2][0]
+        peak = max(abs(x) for x in P1)
+        dev = max(abs(a - b) for a, b in zip(P1, P2)) / peak
+        check(len(P1) == len(P2) and dev < 1e-9 and curves[1][1] > 0 and
+              abs(curves[1][1] - curves[2][1]) <= 1e-9 * curves[1][1],
+              "coarse, cracked, 2 ranks = 1 rank: load curve to %.1e of the peak, dissipation %.9g / %.9g J/m"
+              % (dev, curves[1][1], curves[2][1]))
+    rc, so, se, out = run(PRM, ["Boundary conditions/Hinged plate=load: y = -1e-5",
+                                "Boundary conditions/Prescribed displacement=load: y = -1e-5"] + ONE_STEP,
+                          ranks=2, out=os.path.join(SCRATCH, "hinged_conflict_mpi"))
+    check(rc == 2 and "Hinged plate" in so + se and "load" in so + se and not os.path.exists(out),
+          "on two ranks too, a hinged boundary that is also prescribed is refused, nothing written (rc=%d)" % rc)
 finish()

@@ -188,18 +188,21 @@ namespace fracas
     dealii::AffineConstraints<double> implicit_constraints;
 
     // ---- hinged plates (issue 5; Boundary conditions/Hinged plate) --------------------------
-    // Defined in source/fe/tangent_assembly.cc. One entry per connected piece of a hinged
-    // boundary; the indices are into the owned range (one MPI rank only, checked in setup()).
+    // Defined in source/fe/hinged_plates.cc. One entry per connected piece of a hinged
+    // boundary, the same list on every MPI rank (set up from the gathered boundary faces); the
+    // local indices are into this rank's owned range and list only the dofs it owns.
     struct HingedPlate
     {
       std::string  name;      // boundary name, with _1, _2, ... when it has several pieces
       int          bc = -1;   // index into boundary_conditions (value, ramp)
       unsigned int component = 1, axis = 0;
       double       x_c = 0.;  // hinge position along axis
-      unsigned int master = 0; // local index of the master dof
+      dealii::types::global_dof_index master_global = 0; // the master dof
+      int                     master = -1; // its local index where this rank owns it, else -1
       double       x_master = 0.;
-      std::vector<std::pair<unsigned int, double>> slaves; // (local index, s_j)
-      std::vector<std::pair<unsigned int, double>> nodes;  // every plate dof, (local, x_j - x_c)
+      std::vector<std::pair<unsigned int, double>> slaves; // owned slaves, (local index, s_j)
+      std::vector<std::pair<unsigned int, double>> nodes;  // owned plate dofs, (local, x_j - x_c)
+      std::vector<std::pair<dealii::types::global_dof_index, double>> all_slaves; // every slave, (global, s_j)
     };
     std::vector<HingedPlate> hinged_plates;
     /** Sets the slave dofs of every plate from its master: u_j = s_j u_m + (1 - s_j) a with
@@ -208,6 +211,8 @@ namespace fracas
                              const std::function<double(const BoundaryCondition &)> &factor) const;
     /** r_m += sum_j s_j r_j, r_j = 0 (the residual of the free dofs under the constraints). */
     void condense_hinged_plates(VectorType &r) const;
+    /** The master value of every plate, on every rank (collective). */
+    std::vector<double> hinged_plate_masters(const VectorType &u) const;
     /** Sum of f_j^2 over all plate dofs (the reaction part of a force scale; collective). */
     double hinged_plate_force_squares(const VectorType &f) const;
     /** hinge_<name>_rotation, hinge_<name>_moment per plate. */
