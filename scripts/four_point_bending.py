@@ -8,7 +8,7 @@ newton_iterations,wall_s), results/four_point_bending_curves.csv (every load ste
 results/four_point_bending_<method>.png (load-displacement, the three meshes overlaid),
 results/four_point_bending_damage.png (damage contours) and results/four_point_bending.md.
 
-    /usr/bin/python3 scripts/four_point_bending.py [--fracas build/fracas] [--meshes coarse,medium,fine]
+    /usr/bin/python3 scripts/four_point_bending.py [--fracas build/fracas] [--meshes coarse,medium,fine] (or extra_fine, 0.3125 mm)
         [--methods none,rescaling,staggered_nonlocal] [--end-displacement 5e-4] [--step-mm 0.0003125]
         [--out output/fpb] [--plates rigid|hinged] [--set "Section/Param=value" ...]
 
@@ -55,7 +55,7 @@ def run_case(fracas, mesh, method, end_disp, step_mm, out, extra, plates="rigid"
     if os.path.exists(out):
         shutil.rmtree(out)
     frac = "%.10g" % (step_mm * 1e-3 / end_disp)
-    sets = ["Scene/Four point bending/Mesh=" + mesh,
+    sets = ["Scene/Four point bending/Mesh=" + mesh.replace("_", " "),
             "Material model/Orthotropic damage/Regularization=" + method.replace("_", " ")] + \
         plate_sets(plates, end_disp) + [
             "Time integrator/Quasi-static newton/Initial step=" + frac,

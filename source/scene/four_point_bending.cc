@@ -62,9 +62,9 @@ namespace fracas
                         "Distance between the two loading points (m), centred (L/3: third points).");
       prm.declare_entry("Plate width", "0.0025", Patterns::Double(0.),
                         "Width of the support and loading patches (m).");
-      prm.declare_entry("Mesh", "coarse", Patterns::Selection("coarse|medium|fine|custom"),
-                        "Element size: coarse 2.5 mm, medium 1.25 mm, fine 0.625 mm, custom: "
-                        "'Element size'.");
+      prm.declare_entry("Mesh", "coarse", Patterns::Selection("coarse|medium|fine|extra fine|custom"),
+                        "Element size: coarse 2.5 mm, medium 1.25 mm, fine 0.625 mm, extra fine "
+                        "0.3125 mm (R/h = 8.3 for the nonlocal studies), custom: 'Element size'.");
       prm.declare_entry("Element size", "0.0025", Patterns::Double(0.),
                         "Target element edge (m) with Mesh = custom.");
     }
@@ -79,7 +79,7 @@ namespace fracas
       plate     = prm.get_double("Plate width");
       const std::string mesh = prm.get("Mesh");
       h = mesh == "coarse" ? 2.5e-3 : mesh == "medium" ? 1.25e-3 : mesh == "fine" ? 0.625e-3 :
-                                                                 prm.get_double("Element size");
+          mesh == "extra fine" ? 0.3125e-3 : prm.get_double("Element size");
       require(dim == 2, "Dimension", "four point bending is a 2D scene (set Dimension = 2)");
       require(length > 0 && depth > 0 && thickness > 0, sec + "Length", "dimensions must be positive");
       require(span < length, sec + "Support span", "must be shorter than the beam");
