@@ -22,3 +22,5 @@ add_test(NAME femdem_biaxial_ranks
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/biaxial_ranks.sh $<TARGET_FILE:fracas-femdem>
           ${CMAKE_SOURCE_DIR}/prm/fem_dem_biaxial.prm ${CMAKE_CURRENT_BINARY_DIR}/biaxial_ranks ${FRACAS_MPIEXEC})
 set_tests_properties(femdem_biaxial_ranks PROPERTIES LABELS "mpi;fast")
+# The corotational frame around a DEM-driven point (seed eqs. 2.60-2.62): a rigid rotation is no strain for its cell.
+fracas_add_unit_test(femdem_corotational_point corotational_point.cc LIBS fracas_femdem)
