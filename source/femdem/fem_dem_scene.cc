@@ -94,6 +94,30 @@ namespace fracas::femdem
     target_slot      = prm.get_integer("Adaptive target RVE");
   }
 
+  void FemDemScene::check_consistency(const fracas::RunContext &ctx) const
+  {
+    // The quasi-static box is small-strain on the undeformed geometry: it gives its points no
+    // deformation gradient, so the corotational frame (the decorator, or the kinematics of the
+    // explicit scenes) cannot be applied here; refuse it rather than ignore it.
+    if (!ctx.prm)
+      return;
+    const auto value = [&](const std::string &section, const std::string &entry) {
+      try
+        {
+          return ctx.prm->get({section}, entry);
+        }
+      catch (...) // not declared in a stand-alone parameter tree
+        {
+          return std::string();
+        }
+    };
+    const std::string why = "the fem dem scene's quasi-static box is small-strain (no deformation "
+                            "gradient at its points); the corotational frame runs in the explicit "
+                            "FEM x DEM scenes (fem dem simple shear, fem dem biaxial, fem dem rod)";
+    require(value("Finite elements", "Kinematics") != "corotational", "Finite elements/Kinematics", why);
+    require(value("Material model", "Model name") != "corotational", "Material model/Model name", why);
+  }
+
   void FemDemScene::run(fracas::RunContext &ctx)
   {
     using clock = std::chrono::steady_clock;

@@ -24,3 +24,7 @@ add_test(NAME femdem_biaxial_ranks
 set_tests_properties(femdem_biaxial_ranks PROPERTIES LABELS "mpi;fast")
 # The corotational frame around a DEM-driven point (seed eqs. 2.60-2.62): a rigid rotation is no strain for its cell.
 fracas_add_unit_test(femdem_corotational_point corotational_point.cc LIBS fracas_femdem)
+# The fem dem scene's quasi-static box is small-strain: the corotational frame is refused there (exit 2, nothing written).
+add_test(NAME femdem_box_corotational_exit_2
+  COMMAND sh -c "rm -rf ${CMAKE_CURRENT_BINARY_DIR}/corot_out; out=$($<TARGET_FILE:fracas> ${CMAKE_SOURCE_DIR}/prm/fem_dem_one_element_biaxial.prm --output-dir ${CMAKE_CURRENT_BINARY_DIR}/corot_out --set 'Finite elements/Kinematics=corotational' 2>&1); rc=$?; echo \"$out\"; echo rc=$rc; test $rc -eq 2 && echo \"$out\" | grep -q 'Finite elements/Kinematics' && test ! -e ${CMAKE_CURRENT_BINARY_DIR}/corot_out")
+set_tests_properties(femdem_box_corotational_exit_2 PROPERTIES LABELS "input;fast")

@@ -16,6 +16,8 @@ namespace fracas::femdem
   public:
     static void declare_parameters(dealii::ParameterHandler &prm);
     void        parse_parameters(dealii::ParameterHandler &prm) override;
+    /** Refuses the corotational frame: the quasi-static box is small-strain. */
+    void        check_consistency(const fracas::RunContext &context) const override;
     void        run(fracas::RunContext &context) override;
 
   private:
