@@ -87,25 +87,7 @@ subsection Finite elements
   set Hourglass coefficient = 0.05
 end
 )";
-  const std::string rve = R"(
-  subsection Rve-driven
-    set Initial RVE = 1
-    subsection RVE 1
-      set Model name = DEM
-      subsection DEM
-        set Number of grains = 100
-        set Minimum diameter = 0.8e-3
-        set Maximum diameter = 1.0e-3
-        set Size distribution = uniform diameter
-        set Random seed = 3
-        set Unbalanced force tolerance = 0.05
-        set Apply steps = 10
-        set Minimum relaxation steps = 10
-        set Maximum relaxation steps = 500
-      end
-    end
-  end
-)";
+  const std::string &rve = femdem_test::small_dem_rve;
   // mass scaling 100; 3 axial periods (~2.4 ms each) to 0.2 % axial strain
   const std::string dem_loading = R"(
     set Confining pressure = 416e3

@@ -12,6 +12,8 @@
 
 #include <deal.II/base/parameter_handler.h>
 
+#include "femdem_test_support.h"
+
 #include <fracas/femdem/explicit_box.h>
 #include <fracas/material/corotational.h>
 #include <fracas/material/interface.h>
@@ -25,25 +27,7 @@ using namespace fracas;
 
 namespace
 {
-  const std::string dem_point = R"(
-  subsection Rve-driven
-    set Initial RVE = 1
-    subsection RVE 1
-      set Model name = DEM
-      subsection DEM
-        set Number of grains = 100
-        set Minimum diameter = 0.8e-3
-        set Maximum diameter = 1.0e-3
-        set Size distribution = uniform diameter
-        set Random seed = 3
-        set Unbalanced force tolerance = 0.05
-        set Apply steps = 10
-        set Minimum relaxation steps = 10
-        set Maximum relaxation steps = 500
-      end
-    end
-  end
-)";
+  const std::string &dem_point = femdem_test::small_dem_rve;
 
   std::unique_ptr<Material<3>> make_material(const bool corotational)
   {

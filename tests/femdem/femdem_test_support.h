@@ -24,6 +24,28 @@ namespace femdem_test
     }
   };
 
+  /** The Rve-driven subsection of the tests' DEM points: one 100-grain cell (0.8-1.0 mm, seed 3),
+      loose relaxation (I_uf 0.05, 10-500 steps); to be placed inside 'subsection Material model'. */
+  inline const std::string small_dem_rve = R"(
+  subsection Rve-driven
+    set Initial RVE = 1
+    subsection RVE 1
+      set Model name = DEM
+      subsection DEM
+        set Number of grains = 100
+        set Minimum diameter = 0.8e-3
+        set Maximum diameter = 1.0e-3
+        set Size distribution = uniform diameter
+        set Random seed = 3
+        set Unbalanced force tolerance = 0.05
+        set Apply steps = 10
+        set Minimum relaxation steps = 10
+        set Maximum relaxation steps = 500
+      end
+    end
+  end
+)";
+
   using Columns = std::map<std::string, std::vector<double>>;
 
   inline Columns read_csv(const std::string &file)

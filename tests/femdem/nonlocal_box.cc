@@ -59,25 +59,7 @@ namespace
   // field is uniform at every step, dynamics included), 100-grain cells, 30 steps to a shear strain of 1e-3
   std::string input(const bool decorated)
   {
-    const std::string rve = R"(
-  subsection Rve-driven
-    set Initial RVE = 1
-    subsection RVE 1
-      set Model name = DEM
-      subsection DEM
-        set Number of grains = 100
-        set Minimum diameter = 0.8e-3
-        set Maximum diameter = 1.0e-3
-        set Size distribution = uniform diameter
-        set Random seed = 3
-        set Unbalanced force tolerance = 0.05
-        set Apply steps = 10
-        set Minimum relaxation steps = 10
-        set Maximum relaxation steps = 500
-      end
-    end
-  end
-)";
+    const std::string &rve = femdem_test::small_dem_rve;
     return std::string(R"(
 set Dimension = 3
 subsection Scene
