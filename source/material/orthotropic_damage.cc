@@ -152,6 +152,14 @@ namespace fracas
                       "axis (its own update keeps its uncapped value), so that the straining of a "
                       "failed, stress-free point no longer damages its neighbours. 'none' (the "
                       "default): the seed's field. A deviation from the seed.");
+    prm.declare_entry("Damage surface expansion", "seed", Selection("seed|minimal volume"),
+                      "How the ellipsoidal damage surface grows to a trial effective strain outside "
+                      "it (Box 4.1 step 5): 'seed' (the default), eq. 4.30, every radius scaled by "
+                      "1 + s |Q'_#|; 'minimal volume', the expansion of least volume that puts the "
+                      "trial strain on the surface (the seed's stated aim, 'as little as "
+                      "possible'). Eq. 4.30 can stretch a radius without bound when a trial strain "
+                      "nearly along that axis overflows a short axis. A deviation from the seed; "
+                      "no effect with 'Isotropic damage = true'.");
     prm.declare_entry("Tangent", "secant", Selection("secant|numerical consistent"),
                       "Tangent for implicit solvers: 'secant' (the damaged stiffness W W L of eq. "
                       "4.16, consistent only while undamaged or with isotropic damage inside the "
@@ -302,6 +310,7 @@ namespace fracas
             path + "Averaged softening strain cap",
             "acts only with Regularization = staggered nonlocal (got Regularization = " + reg +
               "); leave it at none");
+    p.minimal_volume_expansion = prm.get("Damage surface expansion") == "minimal volume";
     p.numerical_tangent = prm.get("Tangent") == "numerical consistent";
     p.residual_stiffness = prm.get_double("Residual stiffness");
     p.implex             = prm.get("Stress integration") == "impl-ex";

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -243,6 +244,45 @@ namespace fracas
       return s;
     }
 
+    double OrthotropicDamageModel::expand_surface_minimal_volume(Eigen::Vector3d &r, const double k,
+                                                                 const Eigen::Vector3d &q)
+    {
+      // t_# = x_#^2 / r_#^2; inside (or on) the surface: nothing to do.
+      std::array<double, 3> t;
+      double                sum = 0.;
+      for (int i = 0; i < 3; ++i)
+        {
+          t[i] = k * k * q[i] * q[i] / (r[i] * r[i]);
+          sum += t[i];
+        }
+      if (!(sum > 1.))
+        return 0.;
+      // Water filling: the axes with the largest t are lowered to a common level mu, sum_#
+      // min(t_#, mu) = 1; with the others at their t (untouched radii).
+      std::array<double, 3> d = t;
+      std::sort(d.begin(), d.end()); // ascending
+      double below = 0., mu = 1.;
+      for (int n = 0; n < 3; ++n)
+        {
+          const double level = (1. - below) / double(3 - n); // the 3 - n largest at a common level
+          if (level <= d[n])
+            {
+              mu = level;
+              break;
+            }
+          below += d[n];
+        }
+      double growth = 0.;
+      for (int i = 0; i < 3; ++i)
+        if (t[i] > mu)
+          {
+            const double ri = std::abs(k * q[i]) / std::sqrt(mu);
+            growth          = std::max(growth, ri / r[i] - 1.);
+            r[i]            = std::max(r[i], ri);
+          }
+      return growth;
+    }
+
     OrthotropicDamageModel::Result OrthotropicDamageModel::update(const Eigen::Matrix3d &eps,
                                                                   const double          *committed,
                                                                   double                *state,
@@ -267,7 +307,10 @@ namespace fracas
         rho.setConstant(std::max(rho[0], k_tr.cwiseAbs().maxCoeff()));
       else
         for (int s = 0; s < 3; ++s)
-          expanded = (expand_surface(rho, k_tr[s], Qt.col(s)) > 0.) || expanded;
+          expanded = ((prm.minimal_volume_expansion ?
+                         expand_surface_minimal_volume(rho, k_tr[s], Qt.col(s)) :
+                         expand_surface(rho, k_tr[s], Qt.col(s))) > 0.) ||
+                     expanded;
 
       // The damage coordinate system (DCS) in which W acts: the principal directions of the trial
       // effective strain while the surface expands (Box 4.1); on elastic steps (unloading,

@@ -1,6 +1,8 @@
 # Material-point tests of the orthotropic damage model (seed Ch. 4); the plugin lives in fracas_core.
 fracas_add_unit_test(damage_law damage_law.cc)
 fracas_add_unit_test(damage_orthotropic_point orthotropic_point.cc)
+# The growth of the damage surface: eq. 4.30 against the minimal-volume expansion.
+fracas_add_unit_test(damage_surface_expansion surface_expansion.cc)
 
 # Not a test: writes the point-level rescaling study (scripts/damage_point_rescaling.py).
 add_executable(damage_point_curves damage_point_curves.cc)

@@ -112,6 +112,13 @@ namespace fracas
           average of its neighbours. false (the default): the seed's field. Only with
           Regularization::staggered_nonlocal. */
       bool             cap_averaged_softening = false;
+      /** How the damage surface grows (issue 5, session 7): false (the default) the seed's eq.
+          4.30, every radius scaled by 1 + s |Q'_#*|; true the minimal-volume expansion
+          (expand_surface_minimal_volume). Eq. 4.30 stretches an axis without bound when a trial
+          vector nearly along it overflows a short axis (the factor needed on the short axis is
+          reached only for s ~ 1 / |Q'_short|, which multiplies the long axis by that much, step
+          after step); not in the seed. */
+      bool             minimal_volume_expansion = false;
       /** IMPL-EX (Oliver, Huespe & Cante 2008; issue 5): the stress of a step uses damage
           variables extrapolated linearly in the pseudo time from the last two committed steps,
           w~ = w_n + (dt_{n+1} / dt_n) (w_n - w_{n-1}), never below w_n, capped like w, in the
@@ -202,6 +209,14 @@ namespace fracas
       /** Expand radii r so that the trial vector k q lies on the surface (eqs. 4.27-4.31).
           Returns the scaling factor s* (0 if inside). */
       static double expand_surface(Eigen::Vector3d &r, double k, const Eigen::Vector3d &q);
+
+      /** The smallest-volume expansion with the axes kept (§4.2.1: "expand the current damage
+          surface as little as possible"): minimize sum_# log r_# subject to the trial vector
+          x = k q on the surface and no radius shrinking. Its solution is r_# = max(r_#, |x_#| /
+          sqrt(mu)), mu from sum_# min(x_#^2 / r_#^2, mu) = 1 (water filling). A trial vector
+          along an axis gives eq. 4.30's result; a slightly misaligned one grows each radius in
+          proportion to its own component. Returns the largest relative growth (0 if inside). */
+      static double expand_surface_minimal_volume(Eigen::Vector3d &r, double k, const Eigen::Vector3d &q);
 
     private:
       Matrix6 reduce(const Matrix6 &C) const;
