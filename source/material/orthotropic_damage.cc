@@ -159,7 +159,9 @@ namespace fracas
                       "trial strain on the surface (the seed's stated aim, 'as little as "
                       "possible'). Eq. 4.30 can stretch a radius without bound when a trial strain "
                       "nearly along that axis overflows a short axis. A deviation from the seed; "
-                      "no effect with 'Isotropic damage = true'.");
+                      "no effect with 'Isotropic damage = true'. The radii are only continuous in "
+                      "the strain (the active axes switch): meant for 'Stress integration = "
+                      "impl-ex'; implicit Newton may fail to converge with it.");
     prm.declare_entry("Tangent", "secant", Selection("secant|numerical consistent"),
                       "Tangent for implicit solvers: 'secant' (the damaged stiffness W W L of eq. "
                       "4.16, consistent only while undamaged or with isotropic damage inside the "
