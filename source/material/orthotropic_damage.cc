@@ -152,7 +152,7 @@ namespace fracas
                       "axis (its own update keeps its uncapped value), so that the straining of a "
                       "failed, stress-free point no longer damages its neighbours. 'none' (the "
                       "default): the seed's field. A deviation from the seed.");
-    prm.declare_entry("Damage surface expansion", "seed", Selection("seed|minimal volume"),
+    prm.declare_entry("Damage surface expansion", "seed", Selection("seed|minimal volume|overflow weighted"),
                       "How the ellipsoidal damage surface grows to a trial effective strain outside "
                       "it (Box 4.1 step 5): 'seed' (the default), eq. 4.30, every radius scaled by "
                       "1 + s |Q'_#|; 'minimal volume', the expansion of least volume that puts the "
@@ -161,7 +161,10 @@ namespace fracas
                       "nearly along that axis overflows a short axis. A deviation from the seed; "
                       "no effect with 'Isotropic damage = true'. The radii are only continuous in "
                       "the strain (the active axes switch): meant for 'Stress integration = "
-                      "impl-ex'; implicit Newton may fail to converge with it.");
+                      "impl-ex'; implicit Newton may fail to converge with it. 'overflow "
+                      "weighted', its smooth variant: eq. 4.30's form with each radius scaled by "
+                      "1 + s t_# / sum t (t_# = x_#^2 / r_#^2, the axis's share of the trial "
+                      "strain's level) instead of 1 + s |Q'_#|; also a deviation from the seed.");
     prm.declare_entry("Tangent", "secant", Selection("secant|numerical consistent"),
                       "Tangent for implicit solvers: 'secant' (the damaged stiffness W W L of eq. "
                       "4.16, consistent only while undamaged or with isotropic damage inside the "
@@ -312,7 +315,8 @@ namespace fracas
             path + "Averaged softening strain cap",
             "acts only with Regularization = staggered nonlocal (got Regularization = " + reg +
               "); leave it at none");
-    p.minimal_volume_expansion = prm.get("Damage surface expansion") == "minimal volume";
+    p.minimal_volume_expansion    = prm.get("Damage surface expansion") == "minimal volume";
+    p.overflow_weighted_expansion = prm.get("Damage surface expansion") == "overflow weighted";
     p.numerical_tangent = prm.get("Tangent") == "numerical consistent";
     p.residual_stiffness = prm.get_double("Residual stiffness");
     p.implex             = prm.get("Stress integration") == "impl-ex";

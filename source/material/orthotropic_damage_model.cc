@@ -283,6 +283,38 @@ namespace fracas
       return growth;
     }
 
+    double OrthotropicDamageModel::expand_surface_overflow_weighted(Eigen::Vector3d &r, const double k,
+                                                                    const Eigen::Vector3d &q)
+    {
+      Eigen::Vector3d t;
+      for (int i = 0; i < 3; ++i)
+        t[i] = k * k * q[i] * q[i] / (r[i] * r[i]);
+      const double sum = t.sum();
+      if (!(sum > 1.))
+        return 0.;
+      const Eigen::Vector3d w = t / sum;
+      // f(s) = sum_# t_# / (1 + s w_#)^2 - 1 is convex and decreasing for s >= 0: Newton's method
+      // from s = 0 increases monotonically to the root, as for eq. 4.31.
+      double s = 0.;
+      for (int it = 0; it < 100; ++it)
+        {
+          double fs = -1., df = 0.;
+          for (int i = 0; i < 3; ++i)
+            {
+              const double g = 1. + s * w[i];
+              fs += t[i] / (g * g);
+              df -= 2. * t[i] * w[i] / (g * g * g);
+            }
+          const double ds = -fs / df;
+          s += ds;
+          if (std::abs(ds) <= 1e-15 * (1. + s))
+            break;
+        }
+      for (int i = 0; i < 3; ++i)
+        r[i] *= 1. + s * w[i];
+      return s;
+    }
+
     OrthotropicDamageModel::Result OrthotropicDamageModel::update(const Eigen::Matrix3d &eps,
                                                                   const double          *committed,
                                                                   double                *state,
@@ -307,7 +339,9 @@ namespace fracas
         rho.setConstant(std::max(rho[0], k_tr.cwiseAbs().maxCoeff()));
       else
         for (int s = 0; s < 3; ++s)
-          expanded = ((prm.minimal_volume_expansion ?
+          expanded = ((prm.overflow_weighted_expansion ?
+                         expand_surface_overflow_weighted(rho, k_tr[s], Qt.col(s)) :
+                         prm.minimal_volume_expansion ?
                          expand_surface_minimal_volume(rho, k_tr[s], Qt.col(s)) :
                          expand_surface(rho, k_tr[s], Qt.col(s))) > 0.) ||
                      expanded;

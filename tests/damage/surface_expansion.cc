@@ -4,7 +4,8 @@
 // stretches the long axis without bound when a trial vector slightly misaligned with it keeps
 // overflowing a short axis (the state found in the cracked cells of the four-point beam: radius
 // 2e15 at a strain of 0.2), the minimal-volume rule grows each radius with its own component and
-// never has a larger volume than eq. 4.30.
+// never has a larger volume than eq. 4.30. The overflow-weighted rule (session 8), its smooth
+// variant, is bounded like it, lies between the two volumes and is smooth in the trial vector.
 #define BOOST_TEST_MODULE damage_surface_expansion
 #include <boost/test/unit_test.hpp>
 
@@ -57,15 +58,17 @@ BOOST_AUTO_TEST_CASE(a_slightly_misaligned_opening_stretches_eq_4_30_without_bou
   // per step; every step the component across (k sin 0.04) overflows r2 a little.
   const double    theta = 0.04;
   Eigen::Vector3d q(std::cos(theta), std::sin(theta), 0.);
-  Eigen::Vector3d seed(0.2, 0.008, 7.6e-4), mv = seed;
+  Eigen::Vector3d seed(0.2, 0.008, 7.6e-4), mv = seed, ow = seed;
   double          k = 0.2;
   for (int n = 0; n < 40; ++n)
     {
       k *= 1.025;
       OrthotropicDamageModel::expand_surface(seed, k, q);
       OrthotropicDamageModel::expand_surface_minimal_volume(mv, k, q);
-      BOOST_TEST(level(seed, k, q) <= 1. + 1e-9); // both contain the trial vector
+      OrthotropicDamageModel::expand_surface_overflow_weighted(ow, k, q);
+      BOOST_TEST(level(seed, k, q) <= 1. + 1e-9); // all contain the trial vector
       BOOST_TEST(level(mv, k, q) <= 1. + 1e-12);
+      BOOST_TEST(level(ow, k, q) <= 1. + 1e-12);
     }
   BOOST_TEST_MESSAGE("after 40 steps, k = " << k << ": eq. 4.30 radii " << seed.transpose()
                                           << "; minimal volume " << mv.transpose());
@@ -73,6 +76,12 @@ BOOST_AUTO_TEST_CASE(a_slightly_misaligned_opening_stretches_eq_4_30_without_bou
   BOOST_TEST(mv[0] <= std::sqrt(2.) * k * 1.0001); // minimal volume: at most sqrt(2) x the opening
   BOOST_TEST(mv[1] >= k * std::sin(theta));        // and the short axis follows its component
   BOOST_TEST(mv[1] <= std::sqrt(2.) * k * std::sin(theta) * 1.0001);
+  // overflow weighted: bounded like minimal volume (both axes at the same share here)
+  BOOST_TEST_MESSAGE("overflow weighted " << ow.transpose());
+  BOOST_TEST(ow[0] <= std::sqrt(2.) * k * 1.0001);
+  BOOST_TEST(ow[1] >= k * std::sin(theta));
+  BOOST_TEST(ow[1] <= std::sqrt(2.) * k * std::sin(theta) * 1.0001);
+  BOOST_TEST(ow[2] == 7.6e-4); // no component, no growth
 }
 
 BOOST_AUTO_TEST_CASE(minimal_volume_is_never_larger_than_eq_4_30)
@@ -96,4 +105,57 @@ BOOST_AUTO_TEST_CASE(minimal_volume_is_never_larger_than_eq_4_30)
       BOOST_TEST(b.prod() <= a.prod() * (1. + 1e-12));
     }
   BOOST_TEST(expanded > 500u);
+}
+
+BOOST_AUTO_TEST_CASE(overflow_weighted_lies_on_the_surface_between_the_two_volumes)
+{
+  std::mt19937                           gen(11);
+  std::uniform_real_distribution<double> u(-1., 1.), pos(0.2, 3.);
+  unsigned                               expanded = 0;
+  for (int n = 0; n < 2000; ++n)
+    {
+      Eigen::Vector3d r(pos(gen) * 1e-3, pos(gen) * 1e-3, pos(gen) * 1e-3), q(u(gen), u(gen), u(gen));
+      q.normalize();
+      const double    k = pos(gen) * 2e-3;
+      Eigen::Vector3d a = r, b = r, c = r;
+      OrthotropicDamageModel::expand_surface(a, k, q);
+      OrthotropicDamageModel::expand_surface_minimal_volume(b, k, q);
+      const double s = OrthotropicDamageModel::expand_surface_overflow_weighted(c, k, q);
+      if (s > 0.)
+        ++expanded;
+      BOOST_TEST(std::abs(level(c, k, q) - (s > 0. ? 1. : level(r, k, q))) <= 1e-12);
+      for (int i = 0; i < 3; ++i)
+        BOOST_TEST(c[i] >= r[i]);
+      BOOST_TEST(c.prod() >= b.prod() * (1. - 1e-12)); // minimal volume is the least
+    }
+  BOOST_TEST(expanded > 500u);
+}
+
+BOOST_AUTO_TEST_CASE(overflow_weighted_radii_are_smooth_where_minimal_volume_has_a_kink)
+{
+  // Two axes with nearly equal shares of the trial level: the minimal-volume rule switches from
+  // one active axis to two as the direction turns (a kink in r(theta)); the overflow-weighted
+  // radii have a continuous derivative. Second differences of r_1 over theta, at a step h:
+  // O(h^2) for a smooth function, O(h) across a kink.
+  const Eigen::Vector3d r0(1e-3, 1e-3, 1e-3);
+  const double          k = 1.2e-3, h = 1e-4;
+  auto                  radius = [&](const double theta, const bool mv) {
+    Eigen::Vector3d r = r0, q(std::cos(theta), std::sin(theta), 0.);
+    if (mv)
+      OrthotropicDamageModel::expand_surface_minimal_volume(r, k, q);
+    else
+      OrthotropicDamageModel::expand_surface_overflow_weighted(r, k, q);
+    return r[0];
+  };
+  double worst_mv = 0., worst_ow = 0.;
+  for (double theta = 0.3; theta < 0.7; theta += 0.5 * h)
+    {
+      worst_mv = std::max(worst_mv, std::abs(radius(theta - h, true) - 2. * radius(theta, true) +
+                                             radius(theta + h, true)));
+      worst_ow = std::max(worst_ow, std::abs(radius(theta - h, false) - 2. * radius(theta, false) +
+                                             radius(theta + h, false)));
+    }
+  BOOST_TEST_MESSAGE("largest second difference: minimal volume " << worst_mv << ", overflow weighted " << worst_ow);
+  BOOST_TEST(worst_ow < 1e-2 * worst_mv);
+  BOOST_TEST(worst_ow < 10. * h * h * k);
 }

@@ -119,6 +119,11 @@ namespace fracas
           reached only for s ~ 1 / |Q'_short|, which multiplies the long axis by that much, step
           after step); not in the seed. */
       bool             minimal_volume_expansion = false;
+      /** The smooth variant (issue 5, session 8; not in the seed): every radius scaled by
+          1 + s t_# / sum_j t_j, t_# = x_#^2 / r_#^2 the share of axis # in the trial vector's
+          level (expand_surface_overflow_weighted). Takes precedence over
+          minimal_volume_expansion. */
+      bool             overflow_weighted_expansion = false;
       /** IMPL-EX (Oliver, Huespe & Cante 2008; issue 5): the stress of a step uses damage
           variables extrapolated linearly in the pseudo time from the last two committed steps,
           w~ = w_n + (dt_{n+1} / dt_n) (w_n - w_{n-1}), never below w_n, capped like w, in the
@@ -217,6 +222,17 @@ namespace fracas
           along an axis gives eq. 4.30's result; a slightly misaligned one grows each radius in
           proportion to its own component. Returns the largest relative growth (0 if inside). */
       static double expand_surface_minimal_volume(Eigen::Vector3d &r, double k, const Eigen::Vector3d &q);
+
+      /** A smooth expansion of nearly least volume: eq. 4.30's form r_# := (1 + s w_#) r_# with
+          the weights w_# = t_# / sum_j t_j, t_# = x_#^2 / r_#^2 (x = k q), instead of |Q'_#|, s
+          from sum_# t_# / (1 + s w_#)^2 = 1. An axis grows with its share of the overflow, not
+          with the direction cosine of the trial vector, so a slightly misaligned opening does
+          not stretch the long axis (eq. 4.30's runaway); for a small overflow dominated by one
+          axis it tends to the minimal-volume expansion. Unlike that one (whose active set
+          switches), the radii are smooth in the trial vector outside the surface, which is what
+          an implicit Newton iteration with a consistent tangent needs. Returns s (0 if
+          inside). */
+      static double expand_surface_overflow_weighted(Eigen::Vector3d &r, double k, const Eigen::Vector3d &q);
 
     private:
       Matrix6 reduce(const Matrix6 &C) const;
