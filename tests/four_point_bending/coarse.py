@@ -13,7 +13,11 @@ B = 0.015
 # first run (0.5 mm, before the damage-coordinate-system fix b53b52a); after that fix Newton stops
 # at 0.458 mm on this mesh (exit 3), so the run ends at 0.45 mm and the dissipated energy is the
 # post-fix run's (117 load steps, 1145 Newton iterations); its peak matched the old one to 0.04 %.
-REF = {"peak_load_N": 417.367, "disp_at_peak_mm": 0.1791, "dissipated_J": 0.0712576}
+# Since session 8 the prm grows the damage surface by 'overflow weighted' (smooth in the strain, so
+# the implicit Newton iteration behaves as with eq. 4.30: 941 iterations in 111 steps, 8 cutbacks,
+# to 0.45 mm); the reference is that run's. With eq. 4.30 (the values above): 417.367 N at 0.1791 mm,
+# 0.0712576 J (-0.02 %, +0.0004 mm, -0.27 %).
+REF = {"peak_load_N": 417.432, "disp_at_peak_mm": 0.1787, "dissipated_J": 0.0714495}
 # The implicit path (Box 4.1 with the numerical consistent tangent) with the load steps this
 # reference was made with; the prm's default is IMPL-EX since issue 5's third session (its own
 # regression: tests/four_point_bending/implex.py).

@@ -15,9 +15,11 @@ from fracas_test import *  # noqa: E402,F401
 
 B = 0.015
 prm = prm_path("prm", "four_point_bending.prm")
-# Reference: this test's run at the commit that made IMPL-EX the prm default (1 rank).
-REF = {"peak_load_N": 417.54, "disp_at_peak_mm": 0.1825, "dissipated_J": 0.0799578}
-IMPLICIT_PEAK = 417.367  # coarse.py
+# Reference: this test's run (1 rank) since the prm's 'Damage surface expansion = overflow
+# weighted' (session 8). With eq. 4.30, at the commit that made IMPL-EX the prm default: 417.54 N at
+# 0.1825 mm, 0.0799578 J (-0.04 %, the same, -0.09 %).
+REF = {"peak_load_N": 417.717, "disp_at_peak_mm": 0.1825, "dissipated_J": 0.0800275}
+IMPLICIT_PEAK = 417.432  # coarse.py
 
 rc, so, se, out = run(prm, ["Output/VTU frames=0"], out=os.path.join(SCRATCH, "coarse_implex"))
 check(rc == 0, "coarse IMPL-EX runs to the end (rc=%d) %s" % (rc, se[-300:]))

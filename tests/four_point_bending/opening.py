@@ -9,7 +9,7 @@ factor of the plate displacement is solved for in each step (two linear solves).
    the energy balance closes to 1 % (erosion of the failed cells, below) and the run ends at load
    factor 1 (0.5 mm).
 2. The fibre-cement beam of the prm (no snap-back on this mesh): the same peak as under plate
-   control (implex.py reference 417.54 N; measured 416.12 N) within 1 %, to 0.5 mm.
+   control (implex.py reference 417.72 N; with eq. 4.30 417.54 N) within 1 %, to 0.5 mm.
 3. Opening control needs IMPL-EX and existing probes: exit 2 with the parameter named."""
 import math
 import os
@@ -64,7 +64,7 @@ if rc == 0:
     c, d, P, o = curves(out)
     i = max(range(len(P)), key=lambda k: P[k])
     print("fibre cement, opening control: peak %.2f N at %.4f mm, end %.2f N at %.3f mm" % (P[i], d[i], P[-1], d[-1]))
-    check(abs(P[i] / 417.54 - 1) < 0.01, "peak %.2f N within 1 %% of plate control (417.54 N)" % P[i])
+    check(abs(P[i] / 417.717 - 1) < 0.01, "peak %.2f N within 1 %% of plate control (417.72 N)" % P[i])
     check(abs(d[-1] - 0.5) < 1e-9, "reached 0.5 mm")
     check(summary(out)["energy_balance_error_max"] < 1e-9, "energy balance %.1e" % summary(out)["energy_balance_error_max"])
 
