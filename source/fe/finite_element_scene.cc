@@ -186,6 +186,9 @@ namespace fracas
           nl.set("mean_neighbours", n > 0 ? pairs / n : 0.);
           nl.set("pre_passes", double(P.nonlocal->n_updates()));
           nl.set("mean_fraction_of_rows_summed", n > 0 ? rows / (ups * n) : 0.);
+          nl.set("self_weight_mean", P.nonlocal_self_mean);
+          nl.set("self_weight_min", P.nonlocal_self_min);
+          nl.set("self_weight_max", P.nonlocal_self_max);
         }
     }
   };

@@ -174,6 +174,35 @@ namespace fracas
                  "spacing of the quadrature points (it is meant to be a few element sizes)";
             throw InputError(radius_parameter, m.str());
           }
+        // How well R resolves the mesh: the self weight alpha*_II of a point is the share of its
+        // own value in its average (1: no neighbour). Reported with every run; a large mean
+        // warns, since the average then hardly couples the points (the four-point beam's coarse
+        // mesh, R/h = 1.04, mean self weight 0.25: its nonlocal peak is 7 % above the
+        // extrapolated one, results/four_point_bending_convergence.md).
+        const auto &op  = nonlocal->op();
+        double      sum = 0., lo = 1., hi = 0.;
+        for (unsigned int i = 0; i < op.n_owned(); ++i)
+          {
+            sum += op.self_weight(i);
+            lo = std::min(lo, op.self_weight(i));
+            hi = std::max(hi, op.self_weight(i));
+          }
+        sum                = Utilities::MPI::sum(sum, comm);
+        lo                 = Utilities::MPI::min(lo, comm);
+        hi                 = Utilities::MPI::max(hi, comm);
+        nonlocal_self_mean = sum / double(n_points_total);
+        nonlocal_self_min  = lo;
+        nonlocal_self_max  = hi;
+        pcout << "staggered nonlocal: " << n_points_total << " points, R = " << request.radius
+              << " m, " << double(n_pairs_total) / double(n_points_total)
+              << " neighbours per point, self weight mean " << nonlocal_self_mean << " (min " << lo
+              << ", max " << hi << ")" << std::endl;
+        if (nonlocal_self_mean > 0.2)
+          pcout << "warning: " << radius_parameter << " = " << request.radius
+                << " m hardly averages on this mesh (mean self weight " << nonlocal_self_mean
+                << " > 0.2, about one element per R): expect a mesh-dependent answer; refine the "
+                   "mesh (R / h of 2 or more) for a regularized one"
+                << std::endl;
       }
   }
 

@@ -3,7 +3,8 @@ bending beam (prm/four_point_bending.prm) into damage (0.12 mm, damage starts at
 ten load steps of 0.1) with staggered nonlocal
 regularization (ghost quadrature points, distributed KLU) and, with rescaling, GMRES + ML AMG.
 Same load steps; every column within 1e-6 of its largest magnitude (Newton stops at a tolerance,
-so round-off of the partitioned sums can change the last iterate slightly)."""
+so round-off of the partitioned sums can change the last iterate slightly). The nonlocal case also
+checks the operator's resolution report (self weights in summary.json, the warning of the coarse mesh)."""
 import os
 import sys
 
@@ -26,6 +27,16 @@ for name, sets in cases.items():
     if r1[0] or r2[0]:
         continue
     check(summary(r2[3])["ranks"] == 2, "%s: the second run used 2 ranks" % name)
+    if name == "nonlocal_klu":
+        # The operator's resolution report: the self weights over all points (the same on any
+        # number of ranks); the coarse mesh (R/h = 1.04) hardly averages and is warned about.
+        n1, n2 = summary(r1[3])["nonlocal"], summary(r2[3])["nonlocal"]
+        check(0.2 < n1["self_weight_mean"] < 0.3 and n1["self_weight_min"] <= n1["self_weight_mean"] <= n1["self_weight_max"] <= 1.,
+              "self weight mean %.4f (min %.4f, max %.4f)" % (n1["self_weight_mean"], n1["self_weight_min"], n1["self_weight_max"]))
+        check(all(abs(n1[k] - n2[k]) <= 1e-12 for k in ("self_weight_mean", "self_weight_min", "self_weight_max")),
+              "self weights reported alike on 1 and 2 ranks")
+        check("hardly averages on this mesh" in r1[1] and "Nonlocal radius" in r1[1],
+              "the coarse mesh's poorly resolved average is warned about, naming the parameter")
     h1, c1 = history(r1[3])
     h2, c2 = history(r2[3])
     check(h1 == h2 and len(c1["time"]) == len(c2["time"]), "%s: same columns and load steps" % name)

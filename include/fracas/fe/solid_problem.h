@@ -168,6 +168,9 @@ namespace fracas
     /** The staggered nonlocal operator, built at the end of setup() only when the material's
         nonlocal_request() asks for it (null otherwise). */
     std::unique_ptr<NonlocalPointField<dim>> nonlocal;
+    /** The nonlocal operator's self weights alpha*_II over all points (how well R resolves the
+        mesh; written to summary.json). */
+    double nonlocal_self_mean = 1., nonlocal_self_min = 1., nonlocal_self_max = 1.;
 
     // ---- implicit (issue 5) ---------------------------------------------------------------
     // Defined in source/fe/tangent_assembly.cc; used by the quasi-static Newton integrator.
