@@ -10,21 +10,14 @@ set -e
 cd "$(dirname "$0")/.."
 FRACAS=${1:-build/fracas}
 OUT=${OUT:-output/fpb7}
-M="Material model/Orthotropic damage/"
-MV="${M}Damage surface expansion=minimal volume"
-study() { # out meshes methods step_mm [--set ...]
-  local out=$1 meshes=$2 methods=$3 step=$4; shift 4
-  mkdir -p "$OUT/$out/results"
-  /usr/bin/python3 scripts/four_point_bending.py --fracas "$FRACAS" --plates hinged --meshes "$meshes" \
-    --methods "$methods" --step-mm "$step" --out "$OUT/$out" --results "$OUT/$out/results" "$@"
-}
+source scripts/four_point_bending_lib.sh
 if [ -z "$TABLES_ONLY" ]; then
   study mv_nl coarse,medium,fine,extra_fine staggered_nonlocal 0.0003125 --set "$MV"
   study mv_m2 coarse,medium,fine,extra_fine staggered_nonlocal 0.0003125 --set "$MV" --set "${M}Over-nonlocal factor=2"
   study mv_resc coarse,medium,fine,extra_fine rescaling 0.0003125 --set "$MV"
-  study xf_resc312 extra_fine rescaling 0.0003125
-  study xf_resc78 extra_fine rescaling 0.000078125
-  study m2_half medium,fine staggered_nonlocal 0.00015625 --set "${M}Over-nonlocal factor=2"
+  study xf_resc312 extra_fine rescaling 0.0003125 --set "$SEED"
+  study xf_resc78 extra_fine rescaling 0.000078125 --set "$SEED"
+  study m2_half medium,fine staggered_nonlocal 0.00015625 --set "${M}Over-nonlocal factor=2" --set "$SEED"
 fi
 runs=()
 for m in coarse medium fine extra_fine; do runs+=(--run "$m,staggered_nonlocal,0.3125,1:$OUT/mv_nl/staggered_nonlocal-$m"); done
