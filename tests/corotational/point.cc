@@ -86,7 +86,7 @@ namespace
               std::abs(z0[k]) > 1e-3)
             *damaged = true;
       }
-    std::array<double, 3> err = {0, 0, 0};
+    std::array<double, 3> err = {{0, 0, 0}};
     for (unsigned int k = 1; k <= 100; ++k)
       {
         const Tensor<2, dim> R = rotation<dim>(angle * k / 100.);
@@ -264,7 +264,7 @@ namespace
       4. * G * (std::cos(2 * b) * std::log(std::cos(b)) + b * std::sin(2 * b) - std::sin(b) * std::sin(b));
     const double s12 = 2. * G * std::cos(2 * b) *
                        (2 * b - 2 * std::tan(2 * b) * std::log(std::cos(b)) - std::tan(b));
-    return {s11, -s11, s12};
+    return {{s11, -s11, s12}};
   }
 
   template <int dim>
