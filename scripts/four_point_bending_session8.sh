@@ -24,6 +24,7 @@ if [ -z "$TABLES_ONLY" ]; then
   study mv_m2_78 medium,fine staggered_nonlocal 0.000078125 --set "$MV" --set "${M}Over-nonlocal factor=2"
   study ow_cap fine,extra_fine staggered_nonlocal 0.0003125 --set "$OW" --set "${M}Averaged softening strain cap=failure strain"
   study ow_m2 coarse,medium,fine,extra_fine staggered_nonlocal 0.0003125 --set "$OW" --set "${M}Over-nonlocal factor=2"
+  study ow_m2_78 medium,fine staggered_nonlocal 0.000078125 --set "$OW" --set "${M}Over-nonlocal factor=2"
   # indirect (opening) control on fine and extra fine: are the snap-backs jumped by plate control?
   QN="Time integrator/Quasi-static newton/"
   for m in fine extra_fine; do
@@ -68,6 +69,7 @@ for m in coarse medium fine; do runs+=(--run "$m,staggered_nonlocal_mv,0.078125,
 for m in medium fine; do runs+=(--run "$m,staggered_nonlocal_mv,0.078125,2:$OUT/mv_m2_78/staggered_nonlocal-$m"); done
 for m in fine extra_fine; do runs+=(--run "$m,staggered_nonlocal_ow_cap,0.3125,1:$OUT/ow_cap/staggered_nonlocal-$m"); done
 for m in coarse medium fine extra_fine; do runs+=(--run "$m,staggered_nonlocal_ow,0.3125,2:$OUT/ow_m2/staggered_nonlocal-$m"); done
+for m in medium fine; do runs+=(--run "$m,staggered_nonlocal_ow,0.078125,2:$OUT/ow_m2_78/staggered_nonlocal-$m"); done
 /usr/bin/python3 scripts/four_point_bending_runs_table.py --csv results/four_point_bending_session8.csv "${runs[@]}"
 /usr/bin/python3 scripts/four_point_bending_runs_table.py --csv "$OUT/figure_rows.csv" \
   --png results/four_point_bending_overflow_weighted.png --reference results/four_point_bending_curves.csv \
