@@ -315,8 +315,13 @@ namespace fracas
             path + "Averaged softening strain cap",
             "acts only with Regularization = staggered nonlocal (got Regularization = " + reg +
               "); leave it at none");
-    p.minimal_volume_expansion    = prm.get("Damage surface expansion") == "minimal volume";
-    p.overflow_weighted_expansion = prm.get("Damage surface expansion") == "overflow weighted";
+    {
+      using E                   = damage::OrthotropicDamageParameters::SurfaceExpansion;
+      const std::string rule    = prm.get("Damage surface expansion");
+      p.surface_expansion       = rule == "minimal volume"    ? E::minimal_volume :
+                                  rule == "overflow weighted" ? E::overflow_weighted :
+                                                                E::seed;
+    }
     p.numerical_tangent = prm.get("Tangent") == "numerical consistent";
     p.residual_stiffness = prm.get_double("Residual stiffness");
     p.implex             = prm.get("Stress integration") == "impl-ex";

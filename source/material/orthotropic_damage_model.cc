@@ -339,12 +339,15 @@ namespace fracas
         rho.setConstant(std::max(rho[0], k_tr.cwiseAbs().maxCoeff()));
       else
         for (int s = 0; s < 3; ++s)
-          expanded = ((prm.overflow_weighted_expansion ?
-                         expand_surface_overflow_weighted(rho, k_tr[s], Qt.col(s)) :
-                         prm.minimal_volume_expansion ?
-                         expand_surface_minimal_volume(rho, k_tr[s], Qt.col(s)) :
-                         expand_surface(rho, k_tr[s], Qt.col(s))) > 0.) ||
-                     expanded;
+          {
+            const double grown =
+              prm.surface_expansion == OrthotropicDamageParameters::SurfaceExpansion::overflow_weighted ?
+                expand_surface_overflow_weighted(rho, k_tr[s], Qt.col(s)) :
+              prm.surface_expansion == OrthotropicDamageParameters::SurfaceExpansion::minimal_volume ?
+                expand_surface_minimal_volume(rho, k_tr[s], Qt.col(s)) :
+                expand_surface(rho, k_tr[s], Qt.col(s));
+            expanded = grown > 0. || expanded;
+          }
 
       // The damage coordinate system (DCS) in which W acts: the principal directions of the trial
       // effective strain while the surface expands (Box 4.1); on elastic steps (unloading,

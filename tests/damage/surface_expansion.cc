@@ -5,7 +5,7 @@
 // overflowing a short axis (the state found in the cracked cells of the four-point beam: radius
 // 2e15 at a strain of 0.2), the minimal-volume rule grows each radius with its own component and
 // never has a larger volume than eq. 4.30. The overflow-weighted rule (session 8), its smooth
-// variant, is bounded like it, lies between the two volumes and is smooth in the trial vector.
+// variant, is bounded like it, never has a smaller volume and is smooth in the trial vector.
 #define BOOST_TEST_MODULE damage_surface_expansion
 #include <boost/test/unit_test.hpp>
 
@@ -84,34 +84,14 @@ BOOST_AUTO_TEST_CASE(a_slightly_misaligned_opening_stretches_eq_4_30_without_bou
   BOOST_TEST(ow[2] == 7.6e-4); // no component, no growth
 }
 
-BOOST_AUTO_TEST_CASE(minimal_volume_is_never_larger_than_eq_4_30)
+BOOST_AUTO_TEST_CASE(bounded_rules_lie_on_the_surface_and_minimal_volume_is_least)
 {
+  // Random radii, directions and trial strains: minimal volume and overflow weighted put the
+  // trial vector on the surface and never shrink a radius; minimal volume never has a larger
+  // volume than eq. 4.30 or than overflow weighted.
   std::mt19937                           gen(7);
   std::uniform_real_distribution<double> u(-1., 1.), pos(0.2, 3.);
-  unsigned                               expanded = 0;
-  for (int n = 0; n < 2000; ++n)
-    {
-      Eigen::Vector3d r(pos(gen) * 1e-3, pos(gen) * 1e-3, pos(gen) * 1e-3), q(u(gen), u(gen), u(gen));
-      q.normalize();
-      const double    k = pos(gen) * 2e-3;
-      Eigen::Vector3d a = r, b = r;
-      OrthotropicDamageModel::expand_surface(a, k, q);
-      const double g = OrthotropicDamageModel::expand_surface_minimal_volume(b, k, q);
-      if (g > 0.)
-        ++expanded;
-      BOOST_TEST(std::abs(level(b, k, q) - (g > 0. ? 1. : level(r, k, q))) <= 1e-12); // on the surface
-      for (int i = 0; i < 3; ++i)
-        BOOST_TEST(b[i] >= r[i]); // never shrinks
-      BOOST_TEST(b.prod() <= a.prod() * (1. + 1e-12));
-    }
-  BOOST_TEST(expanded > 500u);
-}
-
-BOOST_AUTO_TEST_CASE(overflow_weighted_lies_on_the_surface_between_the_two_volumes)
-{
-  std::mt19937                           gen(11);
-  std::uniform_real_distribution<double> u(-1., 1.), pos(0.2, 3.);
-  unsigned                               expanded = 0;
+  unsigned                               expanded = 0, ow_above_seed = 0;
   for (int n = 0; n < 2000; ++n)
     {
       Eigen::Vector3d r(pos(gen) * 1e-3, pos(gen) * 1e-3, pos(gen) * 1e-3), q(u(gen), u(gen), u(gen));
@@ -119,15 +99,23 @@ BOOST_AUTO_TEST_CASE(overflow_weighted_lies_on_the_surface_between_the_two_volum
       const double    k = pos(gen) * 2e-3;
       Eigen::Vector3d a = r, b = r, c = r;
       OrthotropicDamageModel::expand_surface(a, k, q);
-      OrthotropicDamageModel::expand_surface_minimal_volume(b, k, q);
+      const double g = OrthotropicDamageModel::expand_surface_minimal_volume(b, k, q);
       const double s = OrthotropicDamageModel::expand_surface_overflow_weighted(c, k, q);
-      if (s > 0.)
+      BOOST_TEST((g > 0.) == (s > 0.)); // both expand exactly when the trial point is outside
+      if (g > 0.)
         ++expanded;
-      BOOST_TEST(std::abs(level(c, k, q) - (s > 0. ? 1. : level(r, k, q))) <= 1e-12);
-      for (int i = 0; i < 3; ++i)
-        BOOST_TEST(c[i] >= r[i]);
-      BOOST_TEST(c.prod() >= b.prod() * (1. - 1e-12)); // minimal volume is the least
+      for (const Eigen::Vector3d *e : {&b, &c})
+        {
+          BOOST_TEST(std::abs(level(*e, k, q) - (g > 0. ? 1. : level(r, k, q))) <= 1e-12); // on the surface
+          for (int i = 0; i < 3; ++i)
+            BOOST_TEST((*e)[i] >= r[i]); // never shrinks
+        }
+      BOOST_TEST(b.prod() <= a.prod() * (1. + 1e-12));
+      BOOST_TEST(b.prod() <= c.prod() * (1. + 1e-12));
+      if (c.prod() > a.prod() * (1. + 1e-12))
+        ++ow_above_seed;
     }
+  BOOST_TEST_MESSAGE(expanded << " expansions; overflow weighted above eq. 4.30 in volume: " << ow_above_seed);
   BOOST_TEST(expanded > 500u);
 }
 

@@ -112,18 +112,20 @@ namespace fracas
           average of its neighbours. false (the default): the seed's field. Only with
           Regularization::staggered_nonlocal. */
       bool             cap_averaged_softening = false;
-      /** How the damage surface grows (issue 5, session 7): false (the default) the seed's eq.
-          4.30, every radius scaled by 1 + s |Q'_#*|; true the minimal-volume expansion
-          (expand_surface_minimal_volume). Eq. 4.30 stretches an axis without bound when a trial
+      /** How the damage surface grows (Box 4.1 step 5): seed, eq. 4.30, every radius scaled by
+          1 + s |Q'_#*| (the default); minimal_volume (issue 5, session 7;
+          expand_surface_minimal_volume); overflow_weighted (session 8; its smooth variant,
+          expand_surface_overflow_weighted). Eq. 4.30 stretches an axis without bound when a trial
           vector nearly along it overflows a short axis (the factor needed on the short axis is
           reached only for s ~ 1 / |Q'_short|, which multiplies the long axis by that much, step
-          after step); not in the seed. */
-      bool             minimal_volume_expansion = false;
-      /** The smooth variant (issue 5, session 8; not in the seed): every radius scaled by
-          1 + s t_# / sum_j t_j, t_# = x_#^2 / r_#^2 the share of axis # in the trial vector's
-          level (expand_surface_overflow_weighted). Takes precedence over
-          minimal_volume_expansion. */
-      bool             overflow_weighted_expansion = false;
+          after step); the other two are not in the seed. */
+      enum class SurfaceExpansion
+      {
+        seed,
+        minimal_volume,
+        overflow_weighted
+      };
+      SurfaceExpansion surface_expansion = SurfaceExpansion::seed;
       /** IMPL-EX (Oliver, Huespe & Cante 2008; issue 5): the stress of a step uses damage
           variables extrapolated linearly in the pseudo time from the last two committed steps,
           w~ = w_n + (dt_{n+1} / dt_n) (w_n - w_{n-1}), never below w_n, capped like w, in the
