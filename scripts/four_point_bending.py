@@ -10,13 +10,17 @@ results/four_point_bending_damage.png (damage contours) and results/four_point_b
 
     /usr/bin/python3 scripts/four_point_bending.py [--fracas build/fracas] [--meshes coarse,medium,fine] (or extra_fine, 0.3125 mm)
         [--methods none,rescaling,staggered_nonlocal] [--end-displacement 5e-4] [--step-mm 0.0003125]
-        [--out output/fpb] [--plates rigid|hinged] [--set "Section/Param=value" ...]
+        [--out output/fpb] [--plates rigid|hinged|spreader] [--set "Section/Param=value" ...]
 
 --plates hinged replaces the prm's rigid, bonded plates (Fixed support_left x y, support_right y,
 Prescribed displacement load y) by hinged rigid plates (Boundary conditions/Hinged plate: each
 plate's vertical displacement affine along it, the mean prescribed, the rotation free; support_left
 pinned in x at its centre node); the load-point displacement is then the plates' prescribed mean
 (load factor times the end displacement), not the left plate's centre-probe node.
+--plates spreader: hinged plates whose loading pair hangs from a rigid spreader beam pinned at
+x_1 + b (x_2 - x_1), b = --spreader-pivot (Hinged plate 'load: ..., spreader b'): the pivot's
+displacement is prescribed, the plates carry F_1 / F_2 = (1 - b) / b and may move apart, as in a
+four-point fixture; the displacement is the pivot's.
 
 The load step is --step-mm (absolute, the same on every mesh and end displacement); the stress
 integration is the prm's (impl-ex) unless a --set changes it. The spreads across the meshes
@@ -43,21 +47,21 @@ B = 0.015  # thickness (m)
 P_BEAM = 6.5e6 * B * 0.015 ** 2 / 0.1  # first-cracking load of elastic beam theory, sigma0 b d^2 / L
 
 
-def plate_sets(plates, end_disp):
-    if plates == "hinged":
+def plate_sets(plates, end_disp, pivot=0.5):
+    if plates in ("hinged", "spreader"):
         return ["Boundary conditions/Fixed=", "Boundary conditions/Prescribed displacement=",
-                "Boundary conditions/Hinged plate=load: y = %g; support_left: y = 0, pin x; "
-                "support_right: y = 0" % (-end_disp)]
+                "Boundary conditions/Hinged plate=load: y = %g%s; support_left: y = 0, pin x; "
+                "support_right: y = 0" % (-end_disp, (", spreader %.17g" % pivot) if plates == "spreader" else "")]
     return ["Boundary conditions/Prescribed displacement=load: y = %g" % (-end_disp)]
 
 
-def run_case(fracas, mesh, method, end_disp, step_mm, out, extra, plates="rigid"):
+def run_case(fracas, mesh, method, end_disp, step_mm, out, extra, plates="rigid", pivot=0.5):
     if os.path.exists(out):
         shutil.rmtree(out)
     frac = "%.10g" % (step_mm * 1e-3 / end_disp)
     sets = ["Scene/Four point bending/Mesh=" + mesh.replace("_", " "),
             "Material model/Orthotropic damage/Regularization=" + method.replace("_", " ")] + \
-        plate_sets(plates, end_disp) + [
+        plate_sets(plates, end_disp, pivot) + [
             "Time integrator/Quasi-static newton/Initial step=" + frac,
             "Time integrator/Quasi-static newton/Maximum step=" + frac,
             "Time integrator/Quasi-static newton/Minimum step=" + "%.10g" % min(1e-4, float(frac))] + extra
@@ -91,8 +95,10 @@ def main():
     ap.add_argument("--results", default=os.path.join(ROOT, "results"))
     ap.add_argument("--set", action="append", default=[], help="extra --set for every run")
     ap.add_argument("--plot-only", action="store_true", help="reuse the outputs under --out")
-    ap.add_argument("--plates", default="rigid", choices=["rigid", "hinged"],
+    ap.add_argument("--plates", default="rigid", choices=["rigid", "hinged", "spreader"],
                     help="rigid bonded plates (the prm's) or hinged plates (Boundary conditions/Hinged plate)")
+    ap.add_argument("--spreader-pivot", type=float, default=0.5,
+                    help="--plates spreader: the pivot at x_1 + b (x_2 - x_1); b != 0.5 is an imperfection of the rig")
     a = ap.parse_args()
     meshes, methods = a.meshes.split(","), a.methods.split(",")
     os.makedirs(a.results, exist_ok=True)
@@ -106,14 +112,14 @@ def main():
                 prev = {(r[0], r[1]): r for r in csv.reader(open(os.path.join(a.results, "four_point_bending.csv")))}
                 rc, wall = (0 if os.path.exists(os.path.join(out, "damage_cells.csv")) else 3), float(prev[(mesh, method)][6])
             else:
-                rc, wall = run_case(a.fracas, mesh, method, a.end_displacement, a.step_mm, out, a.set, a.plates)
+                rc, wall = run_case(a.fracas, mesh, method, a.end_displacement, a.step_mm, out, a.set, a.plates, a.spreader_pivot)
             h = read_history(out) if os.path.exists(os.path.join(out, "history.csv")) else None
             s = json.load(open(os.path.join(out, "summary.json"))) if os.path.exists(os.path.join(out, "summary.json")) else {}
             if h is None or len(h["time"]) < 2:
                 print("  failed (rc %d), no history" % rc)
                 continue
             # mm: the plate's displacement (hinged: the prescribed mean of the plates)
-            d = h["load_factor"] * a.end_displacement * 1e3 if a.plates == "hinged" else -h["load_point_uy"] * 1e3
+            d = h["load_factor"] * a.end_displacement * 1e3 if a.plates in ("hinged", "spreader") else -h["load_point_uy"] * 1e3
             P = -h["reaction_load_y"] * B  # N
             i = int(np.argmax(P))
             diss = h["dissipated"][-1] * B

@@ -103,7 +103,10 @@ namespace fracas
                       "component affine along the other axis, u_y(x) = a + b (x - x_c), with the "
                       "mean a prescribed (m, ramped like a prescribed displacement) and the "
                       "rotation b free, so the plate carries no moment; 'pin x' fixes the other "
-                      "component at the node nearest the hinge x_c. E.g. 'load: y = -5e-4; "
+                      "component at the node nearest the hinge x_c. 'spreader [b]' (a boundary of "
+                      "two pieces at x_1 < x_2): the two plates hang from a rigid beam pinned at "
+                      "x_1 + b (x_2 - x_1) (b = 0.5 unless given); the value is the pivot's, "
+                      "(1 - b) a_1 + b a_2, so the plates carry F_1 / F_2 = (1 - b) / b. E.g. 'load: y = -5e-4; "
                       "support_left: y = 0, pin x; support_right: y = 0'.");
     prm.declare_entry("Ramp time", "0", dealii::Patterns::Double(0.),
                       "Duration of the linear ramp of prescribed velocities, displacements and "
@@ -185,6 +188,17 @@ namespace fracas
             {
               require(bc.pin_component < 0, p, "entry '" + e + "' pins more than one component");
               bc.pin_component = int(component_index(a.substr(3), p, dim));
+            }
+          else if (a.rfind("spreader", 0) == 0)
+            {
+              bc.spreader    = true;
+              const auto b = dealii::Utilities::trim(a.substr(8));
+              if (!b.empty())
+                {
+                  bc.spreader_pivot = to_double(b, p);
+                  require(bc.spreader_pivot > 0. && bc.spreader_pivot < 1., p,
+                          "entry '" + e + "': the spreader's pivot fraction must lie in (0, 1)");
+                }
             }
           else
             {

@@ -37,6 +37,7 @@ namespace fracas
     std::map<std::string, std::map<unsigned int, unsigned int>> &reaction_dofs)
   {
     hinged_plates.clear();
+    hinged_masters.clear();
     const std::string p = "Boundary conditions/Hinged plate";
     bool              any = false;
     for (const auto &bc : boundary_conditions)
@@ -142,7 +143,15 @@ namespace fracas
         std::map<types::global_dof_index, std::vector<types::global_dof_index>> pieces;
         for (const auto &iv : vtx)
           pieces[find(iv.first)].push_back(iv.first);
+        // Per plate: its +x and -x nodes, its extent, and (dof, position) of all its nodes.
+        struct PlateNodes
+        {
+          types::global_dof_index                                    m = 0, l = 0;
+          double                                                     lo = 0., hi = 0.;
+          std::vector<std::pair<types::global_dof_index, double>>    all;
+        };
         std::vector<HingedPlate> mine;
+        std::vector<PlateNodes>  geometry;
         for (const auto &piece : pieces)
           {
             HingedPlate plate;
@@ -168,11 +177,17 @@ namespace fracas
                     (di < dp + 1e-12 * (hi - lo) && vtx[id].x[axis] < vtx[pin].x[axis]))
                   pin = id;
               }
-            plate.x_master      = vtx[m].x[axis];
-            plate.master_global = vtx[m].dofs[k];
-            plate.master        = owned_dofs.is_element(plate.master_global) ?
-                                    int(owned_dofs.index_within_set(plate.master_global)) :
-                                    -1;
+            // The plate's nodes (every rank), its +x node m and its -x node l; the slaves are
+            // made below, once it is known whether the plate hangs from a spreader.
+            auto l = piece.second[0];
+            for (const auto id : piece.second)
+              if (vtx[id].x[axis] < vtx[l].x[axis])
+                l = id;
+            PlateNodes pn;
+            pn.m = vtx[m].dofs[k];
+            pn.l = vtx[l].dofs[k];
+            pn.lo = lo;
+            pn.hi = hi;
             for (const auto id : piece.second)
               {
                 const Node &n          = vtx[id];
@@ -185,18 +200,14 @@ namespace fracas
                 require(used.count(g) == 0, p,
                         "boundary '" + bc.boundary + "' shares a node with another hinged plate");
                 used.insert(g);
-                const double d = n.x[axis] - plate.x_c;
-                const double s = d / (plate.x_master - plate.x_c);
-                if (id != m)
-                  plate.all_slaves.emplace_back(g, s);
+                pn.all.emplace_back(g, n.x[axis]);
                 if (!owned_dofs.is_element(g))
                   continue;
                 const unsigned int j = owned_dofs.index_within_set(g);
-                plate.nodes.emplace_back(j, d);
-                if (id != m)
-                  plate.slaves.emplace_back(j, s);
+                plate.nodes.emplace_back(j, n.x[axis] - plate.x_c);
                 reaction_dofs[bc.boundary][j] = k;
               }
+            geometry.push_back(std::move(pn));
             if (bc.pin_component >= 0)
               {
                 const Node &n       = vtx[pin];
@@ -222,8 +233,68 @@ namespace fracas
               }
             mine.push_back(std::move(plate));
           }
-        std::sort(mine.begin(), mine.end(),
-                  [](const HingedPlate &a, const HingedPlate &c) { return a.x_c < c.x_c; });
+        std::vector<unsigned int> order(mine.size());
+        for (unsigned int i = 0; i < order.size(); ++i)
+          order[i] = i;
+        std::sort(order.begin(), order.end(),
+                  [&](const unsigned int a, const unsigned int c) { return mine[a].x_c < mine[c].x_c; });
+        require(!bc.spreader || mine.size() == 2, p,
+                "'spreader' needs a boundary of exactly two pieces (plates); '" + bc.boundary +
+                  "' has " + std::to_string(mine.size()));
+        const auto master = [&](const types::global_dof_index g) {
+          hinged_masters.emplace_back(g, owned_dofs.is_element(g) ? int(owned_dofs.index_within_set(g)) : -1);
+          return static_cast<unsigned int>(hinged_masters.size() - 1);
+        };
+        const auto slave = [&](HingedPlate &plate, const types::global_dof_index g,
+                               std::vector<std::pair<unsigned int, double>> terms, const double mean) {
+          typename HingedPlate::Slave sl;
+          sl.global = g;
+          sl.local  = owned_dofs.is_element(g) ? int(owned_dofs.index_within_set(g)) : -1;
+          sl.terms  = std::move(terms);
+          sl.mean   = mean;
+          plate.slaves.push_back(std::move(sl));
+        };
+        if (!bc.spreader)
+          for (const unsigned int i : order)
+            {
+              // u_j = s_j u_m + (1 - s_j) a, s_j = (x_j - x_c) / (x_m - x_c).
+              const PlateNodes &pn = geometry[i];
+              const unsigned int M = master(pn.m);
+              for (const auto &[g, x] : pn.all)
+                if (g != pn.m)
+                  {
+                    const double s = (x - mine[i].x_c) / (pn.hi - mine[i].x_c);
+                    slave(mine[i], g, {{M, s}}, 1. - s);
+                  }
+            }
+        else
+          {
+            // Spreader, pivot fraction b: (1 - b) a_1 + b a_2 = a. Plate 2 is affine between its
+            // end nodes q (-x) and m2 (+x), so a_2 = (u_q + u_m2) / 2; plate 1 follows its +x node
+            // m1 and a_1 = (a - b a_2) / (1 - b):
+            // u_j = s_j u_m1 + (1 - s_j) (a - b u_q / 2 - b u_m2 / 2) / (1 - b).
+            HingedPlate &p1 = mine[order[0]], &p2 = mine[order[1]];
+            const PlateNodes &g1 = geometry[order[0]], &g2 = geometry[order[1]];
+            const unsigned int M1 = master(g1.m), Q = master(g2.l), M2 = master(g2.m);
+            const double       beta = bc.spreader_pivot, c = 1. / (1. - beta);
+            for (const auto &[g, x] : g2.all)
+              if (g != g2.l && g != g2.m)
+                {
+                  const double t = (x - g2.lo) / (g2.hi - g2.lo);
+                  slave(p2, g, {{Q, 1. - t}, {M2, t}}, 0.);
+                }
+            for (const auto &[g, x] : g1.all)
+              if (g != g1.m)
+                {
+                  const double s = (x - p1.x_c) / (g1.hi - p1.x_c), w = (1. - s) * c;
+                  slave(p1, g, {{M1, s}, {Q, -0.5 * beta * w}, {M2, -0.5 * beta * w}}, w);
+                }
+            p1.spreader = p2.spreader = true;
+          }
+        std::vector<HingedPlate> sorted;
+        for (const unsigned int i : order)
+          sorted.push_back(std::move(mine[i]));
+        mine = std::move(sorted);
         std::string name = bc.boundary;
         for (auto &ch : name)
           if (ch == ' ')
@@ -239,12 +310,12 @@ namespace fracas
   template <int dim>
   std::vector<double> SolidProblem<dim>::hinged_plate_masters(const VectorType &u) const
   {
-    if (hinged_plates.empty()) // the same on every rank
+    if (hinged_masters.empty()) // the same on every rank
       return {};
-    std::vector<double> m(hinged_plates.size(), 0.);
-    for (unsigned int i = 0; i < hinged_plates.size(); ++i)
-      if (hinged_plates[i].master >= 0)
-        m[i] = u.begin()[hinged_plates[i].master];
+    std::vector<double> m(hinged_masters.size(), 0.);
+    for (unsigned int i = 0; i < hinged_masters.size(); ++i)
+      if (hinged_masters[i].second >= 0)
+        m[i] = u.begin()[hinged_masters[i].second];
     std::vector<double> all(m.size());
     Utilities::MPI::sum(m, comm, all); // one owner per master
     return all;
@@ -258,13 +329,18 @@ namespace fracas
       return;
     const auto masters = hinged_plate_masters(u);
     double    *x       = u.begin();
-    for (unsigned int i = 0; i < hinged_plates.size(); ++i)
+    for (const auto &plate : hinged_plates)
       {
-        const auto              &plate = hinged_plates[i];
-        const BoundaryCondition &bc    = boundary_conditions[plate.bc];
-        const double             a     = bc.value[plate.component] * factor(bc);
-        for (const auto &[j, s] : plate.slaves)
-          x[j] = s * masters[i] + (1. - s) * a;
+        const BoundaryCondition &bc = boundary_conditions[plate.bc];
+        const double             a  = bc.value[plate.component] * factor(bc);
+        for (const auto &sl : plate.slaves)
+          if (sl.local >= 0)
+            {
+              double v = 0.;
+              for (const auto &[k, c] : sl.terms)
+                v += c * masters[k];
+              x[sl.local] = v + sl.mean * a;
+            }
       }
   }
 
@@ -273,19 +349,21 @@ namespace fracas
   {
     if (hinged_plates.empty())
       return;
-    std::vector<double> sums(hinged_plates.size(), 0.);
+    std::vector<double> sums(hinged_masters.size(), 0.);
     double             *x = r.begin();
-    for (unsigned int i = 0; i < hinged_plates.size(); ++i)
-      for (const auto &[j, s] : hinged_plates[i].slaves)
-        {
-          sums[i] += s * x[j];
-          x[j] = 0.;
-        }
+    for (const auto &plate : hinged_plates)
+      for (const auto &sl : plate.slaves)
+        if (sl.local >= 0)
+          {
+            for (const auto &[k, c] : sl.terms)
+              sums[k] += c * x[sl.local];
+            x[sl.local] = 0.;
+          }
     std::vector<double> all(sums.size());
     Utilities::MPI::sum(sums, comm, all);
-    for (unsigned int i = 0; i < hinged_plates.size(); ++i)
-      if (hinged_plates[i].master >= 0)
-        x[hinged_plates[i].master] += all[i];
+    for (unsigned int k = 0; k < hinged_masters.size(); ++k)
+      if (hinged_masters[k].second >= 0)
+        x[hinged_masters[k].second] += all[k];
   }
 
   template <int dim>
@@ -307,6 +385,11 @@ namespace fracas
       {
         c.push_back("hinge_" + plate.name + "_rotation");
         c.push_back("hinge_" + plate.name + "_moment");
+        if (plate.spreader)
+          {
+            c.push_back("hinge_" + plate.name + "_force");
+            c.push_back("hinge_" + plate.name + "_displacement");
+          }
       }
     return c;
   }
@@ -315,22 +398,23 @@ namespace fracas
   std::vector<double> SolidProblem<dim>::hinged_plate_values(const VectorType &u,
                                                              const VectorType &r) const
   {
-    // Per plate the sums n, sum d, sum u, sum d^2, sum d u and the moment sum r d, over the
-    // owned nodes, then over the ranks.
+    // Per plate the sums n, sum d, sum u, sum d^2, sum d u, the moment sum r d and the force
+    // sum r, over the owned nodes, then over the ranks.
     if (hinged_plates.empty())
       return {};
-    std::vector<double> sums(6 * hinged_plates.size(), 0.);
+    std::vector<double> sums(7 * hinged_plates.size(), 0.);
     const double       *pu = u.begin(), *pr = r.begin();
     for (unsigned int i = 0; i < hinged_plates.size(); ++i)
       for (const auto &[j, d] : hinged_plates[i].nodes)
         {
-          double *s = &sums[6 * i];
+          double *s = &sums[7 * i];
           s[0] += 1;
           s[1] += d;
           s[2] += pu[j];
           s[3] += d * d;
           s[4] += d * pu[j];
           s[5] += pr[j] * d;
+          s[6] += pr[j];
         }
     std::vector<double> all(sums.size());
     Utilities::MPI::sum(sums, comm, all);
@@ -338,9 +422,15 @@ namespace fracas
     for (unsigned int i = 0; i < hinged_plates.size(); ++i)
       {
         // Rotation: least-squares slope of u_j over x_j - x_c (exact: u is affine on the plate).
-        const double *s = &all[6 * i];
-        v.push_back((s[0] * s[4] - s[1] * s[2]) / (s[0] * s[3] - s[1] * s[1]));
+        const double *s = &all[7 * i];
+        const double b = (s[0] * s[4] - s[1] * s[2]) / (s[0] * s[3] - s[1] * s[1]);
+        v.push_back(b);
         v.push_back(s[5]);
+        if (hinged_plates[i].spreader)
+          {
+            v.push_back(s[6]);
+            v.push_back((s[2] - b * s[1]) / s[0]); // the affine fit at the hinge: a
+          }
       }
     return v;
   }

@@ -52,16 +52,20 @@ namespace fracas
     for (const auto dof : relevant_dofs)
       if (flag_g(dof) != 0.)
         implicit_constraints.add_line(dof);
-    // Hinged plates: du_j = s_j du_m (the increment of a slave follows its master; the mean is
-    // set into u by the integrator). A rank writes the rows of the masters of its slaves.
+    // Hinged plates: du_j = sum_k c_jk du_{M_k} (the increment of a slave follows its masters;
+    // the mean is set into u by the integrator). A rank writes the rows of the masters of its
+    // slaves.
     IndexSet writable(relevant_dofs);
     for (const auto &plate : hinged_plates)
-      for (const auto &[dof, s] : plate.all_slaves)
-        if (relevant_dofs.is_element(dof))
+      for (const auto &sl : plate.slaves)
+        if (relevant_dofs.is_element(sl.global))
           {
-            implicit_constraints.add_line(dof);
-            implicit_constraints.add_entry(dof, plate.master_global, s);
-            writable.add_index(plate.master_global);
+            implicit_constraints.add_line(sl.global);
+            for (const auto &[k, c] : sl.terms)
+              {
+                implicit_constraints.add_entry(sl.global, hinged_masters[k].first, c);
+                writable.add_index(hinged_masters[k].first);
+              }
           }
     implicit_constraints.close();
 

@@ -12,3 +12,7 @@ fracas_add_script_test(regression_four_point_bending_opening ${CMAKE_CURRENT_SOU
 # balance, the elastic stiffness converges with the mesh far better than with bonded rigid
 # plates; the explicit integrator and a conflicting boundary are refused; 1, 2 and 3 ranks agree.
 fracas_add_script_test(regression_four_point_bending_hinged ${CMAKE_CURRENT_SOURCE_DIR}/hinged.py "regression;fast")
+# Spreader-beam loading (Hinged plate 'spreader [b]'): equal plate forces (or (1 - b) / b), the
+# pivot's displacement prescribed; one crack localizes where equal plate displacements keep two;
+# refusals; 2 ranks = 1 rank.
+fracas_add_script_test(regression_four_point_bending_spreader ${CMAKE_CURRENT_SOURCE_DIR}/spreader.py "regression;fast")

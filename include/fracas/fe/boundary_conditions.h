@@ -17,6 +17,15 @@
 //       other component at the node nearest x_c (no rigid-body drift). The reaction of the
 //       boundary sums the force over all its plate nodes; the history gains
 //       hinge_<boundary>[_k]_rotation (b) and _moment (sum_j f_j (x_j - x_c)) per plate.
+//       'spreader' (on a boundary of exactly two pieces, e.g. 'load: y = -5e-4, spreader'): the
+//       two plates hang from a rigid spreader beam pinned between their hinges x_1 < x_2, as in
+//       a test rig's four-point fixture: the prescribed value is the pivot's, (1 - b) a_1 + b a_2
+//       = a, and the plates' difference is free, so they carry the forces F_1 / F_2 = (1 - b) / b
+//       instead of equal displacements (one crack can localize). 'spreader b' puts the pivot at
+//       x_1 + b (x_2 - x_1), 0 < b < 1 (default 0.5, equal forces; b != 0.5 is a deterministic
+//       imperfection of the rig). Masters: the +x node of plate 1 and the two end nodes of
+//       plate 2; the history gains
+//       hinge_<boundary>_k_force and _displacement (its mean a_k) per plate.
 // Several boundaries are separated by ';'.
 #include <deal.II/base/parameter_handler.h>
 #include <deal.II/base/types.h>
@@ -45,6 +54,8 @@ namespace fracas
     std::array<double, 3>      value{{0., 0., 0.}};
     double                     ramp_time = 0.; // linear ramp, seed eq. (4.54)
     int                        pin_component = -1; // Hinged plate 'pin x': that component, else -1
+    bool                       spreader      = false; // Hinged plate 'spreader': see the file comment
+    double                     spreader_pivot = 0.5;  // 'spreader b': the pivot at x_1 + b (x_2 - x_1)
 
     /** Ramp factor at time t: t / ramp_time for t < ramp_time, 1 after. */
     double ramp(const double t) const

@@ -200,27 +200,37 @@ namespace fracas
       int          bc = -1;   // index into boundary_conditions (value, ramp)
       unsigned int component = 1, axis = 0;
       double       x_c = 0.;  // hinge position along axis
-      dealii::types::global_dof_index master_global = 0; // the master dof
-      int                     master = -1; // its local index where this rank owns it, else -1
-      double       x_master = 0.;
-      std::vector<std::pair<unsigned int, double>> slaves; // owned slaves, (local index, s_j)
+      bool         spreader = false; // one of the two plates of a spreader beam ('spreader')
+      // Every slave of the plate (the same list on every rank): u_g = sum_k c_k u_{M_k} + mean a,
+      // M_k indices into hinged_masters; local: its index in this rank's owned range, else -1.
+      struct Slave
+      {
+        dealii::types::global_dof_index             global = 0;
+        int                                         local  = -1;
+        std::vector<std::pair<unsigned int, double>> terms;
+        double                                      mean = 0.;
+      };
+      std::vector<Slave> slaves;
       std::vector<std::pair<unsigned int, double>> nodes;  // owned plate dofs, (local, x_j - x_c)
-      std::vector<std::pair<dealii::types::global_dof_index, double>> all_slaves; // every slave, (global, s_j)
     };
+    // The master dofs of all plates (global index, and the local index where this rank owns it).
+    std::vector<std::pair<dealii::types::global_dof_index, int>> hinged_masters;
     std::vector<HingedPlate> hinged_plates;
-    /** Sets the slave dofs of every plate from its master: u_j = s_j u_m + (1 - s_j) a with
-        a = value * factor(bc) (owned entries; the caller compresses). */
+    /** Sets the slave dofs of every plate from its masters: u_j = sum_k c_jk u_{M_k} + g_j a
+        with a = value * factor(bc) (owned entries; the caller compresses). */
     void apply_hinged_plates(VectorType &u,
                              const std::function<double(const BoundaryCondition &)> &factor) const;
-    /** r_m += sum_j s_j r_j, r_j = 0 (the residual of the free dofs under the constraints). */
+    /** r_{M_k} += sum_j c_jk r_j, r_j = 0 (the residual of the free dofs under the constraints). */
     void condense_hinged_plates(VectorType &r) const;
-    /** The master value of every plate, on every rank (collective). */
+    /** The value of every master dof (hinged_masters), on every rank (collective). */
     std::vector<double> hinged_plate_masters(const VectorType &u) const;
     /** Sum of f_j^2 over all plate dofs (the reaction part of a force scale; collective). */
     double hinged_plate_force_squares(const VectorType &f) const;
-    /** hinge_<name>_rotation, hinge_<name>_moment per plate. */
+    /** hinge_<name>_rotation, hinge_<name>_moment per plate, and hinge_<name>_force and
+        _displacement (the mean a) per plate of a spreader beam. */
     std::vector<std::string> hinged_plate_columns() const;
-    /** Rotation b of each plate from u and moment sum_j r_j (x_j - x_c) of the force r. */
+    /** Rotation b of each plate from u, moment sum_j r_j (x_j - x_c) of the force r, and (spreader
+        plates) the force sum_j r_j and the mean a. */
     std::vector<double> hinged_plate_values(const VectorType &u, const VectorType &r) const;
     // ---- end implicit (issue 5) -----------------------------------------------------------
 
