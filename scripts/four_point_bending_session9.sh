@@ -52,7 +52,8 @@ for x in rescaling staggered_nonlocal; do runs+=(--run "medium,${x}_spreader_0.5
 runs+=(--run "extra_fine,staggered_nonlocal_ow,0.078125,2:$OUT/ow_m2_78_xf/staggered_nonlocal-extra_fine")
 /usr/bin/python3 scripts/four_point_bending_runs_table.py --csv results/four_point_bending_spreader.csv "${runs[@]}"
 # Where the dissipation sits (the halves x < 55 mm and x > 55 mm of damage_cells.csv), the plates'
-# displacements at the end, and the load-displacement curves of the b = 0.505 study beside session
+# displacements at the end, the width of the band of cells with damage > 0.9 at three heights
+# (the widest run of such cells in the cell row nearest y = 2.5, 7.5 and 12.5 mm), and the load-displacement curves of the b = 0.505 study beside session
 # 8's equal plate displacements (OUT8, output/fpb8 by default: its ow_nl and ow_resc runs).
 OUT8=${OUT8:-output/fpb8} /usr/bin/python3 - "$OUT" <<'PY'
 import csv, os, sys
@@ -76,6 +77,17 @@ def halves(d):
         else:
             R += float(r["dissipated"]) * B
     return L, R
+def band_mm(d, y_target, thr=0.9):
+    """Width (mm) of the widest run of cells with damage > thr in the cell row nearest y_target."""
+    cells = [(float(r["x"]), float(r["y"]), float(r["damage"])) for r in csv.DictReader(open(os.path.join(d, "damage_cells.csv")))]
+    ys = sorted(set(c[1] for c in cells))
+    y = min(ys, key=lambda v: abs(v - y_target))
+    row = sorted((x, w) for x, yy, w in cells if abs(yy - y) < 0.25 * (ys[1] - ys[0]))
+    best = cur = 0
+    for x, w in row:
+        cur = cur + 1 if w > thr else 0
+        best = max(best, cur)
+    return "%.2f" % (best * (row[1][0] - row[0][0]) * 1e3)
 def plate_end(h, k):  # the spreader 0.5 runs of this session predate the displacement columns (in 561ea69)
     v = h[-1].get("hinge_load_%d_displacement" % k)
     return "%.4f" % (-float(v) * 1e3) if v else ""
@@ -91,7 +103,9 @@ for series, plates, m in (("s505", "spreader 0.505", 1), ("s505_m2", "spreader 0
             L, R = halves(d)
             rows.append(dict(mesh=mesh, method=method, over_nonlocal_m=m, plates=plates, dissipated_left_J="%.5g" % L,
                              dissipated_right_J="%.5g" % R, crack_side_share="%.4f" % (max(L, R) / (L + R)),
-                             plate_1_end_mm=plate_end(h, 1), plate_2_end_mm=plate_end(h, 2)))
+                             plate_1_end_mm=plate_end(h, 1), plate_2_end_mm=plate_end(h, 2),
+                             band_mm_y2_5=band_mm(d, 0.0025), band_mm_y7_5=band_mm(d, 0.0075),
+                             band_mm_y12_5=band_mm(d, 0.0125)))
             if series.startswith("s505"):
                 for r in h[::4] + h[-1:]:  # every 4th step (1.25 um): the plot needs no more
                     curves.append(dict(mesh=mesh, method=method, over_nonlocal_m=m, plates=plates,
@@ -106,7 +120,8 @@ for method, series8, m in (("rescaling", "ow_resc", 1), ("staggered_nonlocal", "
             rows.append(dict(mesh=mesh, method=method, over_nonlocal_m=m, plates="equal displacements (session 8)",
                              dissipated_left_J="%.5g" % L, dissipated_right_J="%.5g" % R,
                              crack_side_share="%.4f" % (max(L, R) / (L + R)), plate_1_end_mm="0.5000",
-                             plate_2_end_mm="0.5000"))
+                             plate_2_end_mm="0.5000", band_mm_y2_5=band_mm(d, 0.0025),
+                             band_mm_y7_5=band_mm(d, 0.0075), band_mm_y12_5=band_mm(d, 0.0125)))
             h = list(csv.DictReader(open(os.path.join(d, "history.csv"))))
             for r in h[::4] + h[-1:]:
                 curves.append(dict(mesh=mesh, method=method, over_nonlocal_m=m, plates="equal displacements",
