@@ -69,20 +69,16 @@ def run_dir(series, method, mesh):
     elif series == "s505_m2" and mesh == "extra_fine":
         series = "s505_m2_xf"
     return os.path.join(out, series, "%s-%s" % (method, mesh))
-def halves(d):
-    L = R = 0.
-    for r in csv.DictReader(open(os.path.join(d, "damage_cells.csv"))):
-        if float(r["x"]) < 0.055:
-            L += float(r["dissipated"]) * B
-        else:
-            R += float(r["dissipated"]) * B
-    return L, R
-def band_mm(d, y_target, thr=0.9):
+def cells(d):  # damage_cells.csv once per run: (x, y, damage, dissipated J)
+    return [(float(r["x"]), float(r["y"]), float(r["damage"]), float(r["dissipated"]) * B)
+            for r in csv.DictReader(open(os.path.join(d, "damage_cells.csv")))]
+def halves(c):
+    return sum(e[3] for e in c if e[0] < 0.055), sum(e[3] for e in c if e[0] >= 0.055)
+def band_mm(cs, y_target, thr=0.9):
     """Width (mm) of the widest run of cells with damage > thr in the cell row nearest y_target."""
-    cells = [(float(r["x"]), float(r["y"]), float(r["damage"])) for r in csv.DictReader(open(os.path.join(d, "damage_cells.csv")))]
-    ys = sorted(set(c[1] for c in cells))
+    ys = sorted(set(e[1] for e in cs))
     y = min(ys, key=lambda v: abs(v - y_target))
-    row = sorted((x, w) for x, yy, w in cells if abs(yy - y) < 0.25 * (ys[1] - ys[0]))
+    row = sorted((x, w) for x, yy, w, _ in cs if abs(yy - y) < 0.25 * (ys[1] - ys[0]))
     best = cur = 0
     for x, w in row:
         cur = cur + 1 if w > thr else 0
@@ -100,12 +96,13 @@ for series, plates, m in (("s505", "spreader 0.505", 1), ("s505_m2", "spreader 0
             if not os.path.exists(os.path.join(d, "damage_cells.csv")):
                 continue
             h = list(csv.DictReader(open(os.path.join(d, "history.csv"))))
-            L, R = halves(d)
+            c = cells(d)
+            L, R = halves(c)
             rows.append(dict(mesh=mesh, method=method, over_nonlocal_m=m, plates=plates, dissipated_left_J="%.5g" % L,
                              dissipated_right_J="%.5g" % R, crack_side_share="%.4f" % (max(L, R) / (L + R)),
                              plate_1_end_mm=plate_end(h, 1), plate_2_end_mm=plate_end(h, 2),
-                             band_mm_y2_5=band_mm(d, 0.0025), band_mm_y7_5=band_mm(d, 0.0075),
-                             band_mm_y12_5=band_mm(d, 0.0125)))
+                             band_mm_y2_5=band_mm(c, 0.0025), band_mm_y7_5=band_mm(c, 0.0075),
+                             band_mm_y12_5=band_mm(c, 0.0125)))
             if series.startswith("s505"):
                 for r in h[::4] + h[-1:]:  # every 4th step (1.25 um): the plot needs no more
                     curves.append(dict(mesh=mesh, method=method, over_nonlocal_m=m, plates=plates,
@@ -116,12 +113,13 @@ for method, series8, m in (("rescaling", "ow_resc", 1), ("staggered_nonlocal", "
     for mesh in meshes:
         d = os.path.join(out8, series8, "%s-%s" % (method, mesh))
         if os.path.exists(os.path.join(d, "damage_cells.csv")):
-            L, R = halves(d)
+            c = cells(d)
+            L, R = halves(c)
             rows.append(dict(mesh=mesh, method=method, over_nonlocal_m=m, plates="equal displacements (session 8)",
                              dissipated_left_J="%.5g" % L, dissipated_right_J="%.5g" % R,
                              crack_side_share="%.4f" % (max(L, R) / (L + R)), plate_1_end_mm="0.5000",
-                             plate_2_end_mm="0.5000", band_mm_y2_5=band_mm(d, 0.0025),
-                             band_mm_y7_5=band_mm(d, 0.0075), band_mm_y12_5=band_mm(d, 0.0125)))
+                             plate_2_end_mm="0.5000", band_mm_y2_5=band_mm(c, 0.0025),
+                             band_mm_y7_5=band_mm(c, 0.0075), band_mm_y12_5=band_mm(c, 0.0125)))
             h = list(csv.DictReader(open(os.path.join(d, "history.csv"))))
             for r in h[::4] + h[-1:]:
                 curves.append(dict(mesh=mesh, method=method, over_nonlocal_m=m, plates="equal displacements",

@@ -20,14 +20,9 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from fracas_test import *  # noqa: E402,F401
 
-B = 0.015
-DELTA = 2e-5
-PRM = prm_path("prm", "four_point_bending.prm")
-ONE_STEP = ["Time integrator/Quasi-static newton/Initial step=1",
-            "Time integrator/Quasi-static newton/Maximum step=1",
-            "Time integrator/Quasi-static newton/Minimum step=1", "Output/VTU frames=0"]
-HINGED = ["Boundary conditions/Fixed=", "Boundary conditions/Prescribed displacement=",
-          "Boundary conditions/Hinged plate=load: y = %g; support_left: y = 0, pin x; support_right: y = 0" % -DELTA]
+from fpb import B, DELTA, ONE_STEP, PRM, hinged_plates  # noqa: E402
+
+HINGED = hinged_plates(DELTA)
 RIGID = ["Boundary conditions/Prescribed displacement=load: y = %g" % -DELTA]
 # Beam theory with shear deformation, point loads P/2 at the third points and point supports:
 # the load-point deflection delta = P a^2 (3 L - 4 a) / (12 E I) + P a / (2 kappa G A), a = L/3,

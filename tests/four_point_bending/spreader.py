@@ -26,18 +26,7 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from fracas_test import *  # noqa: E402,F401
 
-B = 0.015
-DELTA = 2e-5
-PRM = prm_path("prm", "four_point_bending.prm")
-ONE_STEP = ["Time integrator/Quasi-static newton/Initial step=1",
-            "Time integrator/Quasi-static newton/Maximum step=1",
-            "Time integrator/Quasi-static newton/Minimum step=1", "Output/VTU frames=0"]
-
-
-def plates(delta, load_extra=""):
-    return ["Boundary conditions/Fixed=", "Boundary conditions/Prescribed displacement=",
-            "Boundary conditions/Hinged plate=load: y = %g%s; support_left: y = 0, pin x; support_right: y = 0"
-            % (-delta, load_extra)]
+from fpb import B, DELTA, ONE_STEP, PRM, hinged_plates as plates  # noqa: E402
 
 
 def last(c, k):
