@@ -126,7 +126,7 @@ namespace fracas
         const QGauss<dim>                  gauss(2);
         FEValues<dim>                      fv(fe, gauss, update_quadrature_points);
         std::vector<Point<dim>>            positions;
-        std::vector<std::vector<double> *> states;
+        std::vector<std::vector<double> *> states, trials;
         for (unsigned int ci = 0; ci < cells.size(); ++ci)
           {
             fv.reinit(cell_iterators[ci]);
@@ -140,6 +140,7 @@ namespace fracas
                   x = fv.quadrature_point(q);
                 positions.push_back(x);
                 states.push_back(&cells[ci].points[q]->committed);
+                trials.push_back(&cells[ci].points[q]->state);
               }
           }
         TimerOutput::Scope t(timer, "nonlocal setup");
@@ -149,7 +150,7 @@ namespace fracas
           "Material model/" + MaterialRegistry<dim>::subsection_name(base_material_name) + "/Nonlocal radius";
         try
           {
-            nonlocal = std::make_unique<NonlocalPointField<dim>>(comm, positions, states, request);
+            nonlocal = std::make_unique<NonlocalPointField<dim>>(comm, positions, states, request, trials);
           }
         catch (const std::length_error &e)
           {

@@ -1,6 +1,8 @@
 // The staggered nonlocal operator (seed eqs. 4.41-4.45): neighbour sets by binning, normalized
 // bell-kernel weights (eq. 4.42, the bell kernel of eq. 4.41 as damage::bell_weight), ghost
 // quadrature points across MPI ranks. See include/fracas/fe/staggered_nonlocal.h.
+#include <deal.II/base/mpi.h>
+
 #include <fracas/fe/staggered_nonlocal.h>
 #include <fracas/material/nonlocal_kernel.h>
 
@@ -427,26 +429,38 @@ namespace fracas
   NonlocalPointField<dim>::NonlocalPointField(MPI_Comm comm,
                                               const std::vector<dealii::Point<dim>> &positions,
                                               std::vector<std::vector<double> *> committed,
-                                              const NonlocalRequest &request)
+                                              const NonlocalRequest &request,
+                                              std::vector<std::vector<double> *> trial)
     : nonlocal(comm, positions, request.radius, request.gaussian_length)
     , committed(std::move(committed))
+    , trial(std::move(trial))
     , request(request)
+    , comm(comm)
   {
     if (this->committed.size() != positions.size())
       throw std::invalid_argument("NonlocalPointField: one state vector per position expected");
+    if (!this->trial.empty() && this->trial.size() != positions.size())
+      throw std::invalid_argument("NonlocalPointField: one trial state vector per position expected");
+  }
+
+  template <int dim>
+  void NonlocalPointField<dim>::apply_from(const std::vector<std::vector<double> *> &from)
+  {
+    const unsigned int nc = request.field.size();
+    values.resize(from.size() * nc);
+    for (unsigned int i = 0; i < from.size(); ++i)
+      for (unsigned int c = 0; c < nc; ++c)
+        values[i * nc + c] = (*from[i])[request.field[c]];
+    nonlocal.apply(values, nc, self_weights, shares);
+    ++updates;
+    rows_visited_sum += nonlocal.rows_visited();
   }
 
   template <int dim>
   void NonlocalPointField<dim>::update()
   {
+    apply_from(committed);
     const unsigned int nc = request.field.size();
-    values.resize(committed.size() * nc);
-    for (unsigned int i = 0; i < committed.size(); ++i)
-      for (unsigned int c = 0; c < nc; ++c)
-        values[i * nc + c] = (*committed[i])[request.field[c]];
-    nonlocal.apply(values, nc, self_weights, shares);
-    ++updates;
-    rows_visited_sum += nonlocal.rows_visited();
     for (unsigned int i = 0; i < committed.size(); ++i)
       {
         std::vector<double> &s = *committed[i];
@@ -454,6 +468,30 @@ namespace fracas
         for (unsigned int c = 0; c < nc; ++c)
           s[request.share + c] = shares[i * nc + c];
       }
+  }
+
+  template <int dim>
+  double NonlocalPointField<dim>::refresh()
+  {
+    if (trial.size() != committed.size())
+      throw std::logic_error("NonlocalPointField::refresh: built without the trial states");
+    apply_from(trial);
+    const unsigned int nc     = request.field.size();
+    double             change = 0., scale = 0.;
+    for (unsigned int i = 0; i < committed.size(); ++i)
+      {
+        std::vector<double> &s = *committed[i];
+        for (unsigned int c = 0; c < nc; ++c)
+          {
+            const double v = shares[i * nc + c];
+            change         = std::max(change, std::abs(v - s[request.share + c]));
+            scale          = std::max(scale, std::abs(v));
+            s[request.share + c] = v;
+          }
+      }
+    change = dealii::Utilities::MPI::max(change, comm);
+    scale  = dealii::Utilities::MPI::max(scale, comm);
+    return scale > 0. ? change / scale : 0.;
   }
 
   template class StaggeredNonlocal<2>;

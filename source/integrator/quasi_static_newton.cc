@@ -117,6 +117,20 @@ namespace fracas
                         "accepted and counted as forced); an accepted one sets the next step to "
                         "h * min(1.5, 0.7 tol / e), within [Minimum step, Maximum step]. 0 (the default): off, "
                         "steps grow by the iteration count as without IMPL-EX.");
+      prm.declare_entry("Nonlocal iterations", "0", Patterns::Integer(0, 1000),
+                        "Staggered nonlocal operator (not in the seed): 0 (the default, seed eq. "
+                        "4.44) evaluates the neighbours' share once per load step from the last "
+                        "converged values. N > 0: after the step has converged with it, the share "
+                        "is recomputed from the neighbours' values of the step itself and the step "
+                        "re-solved, up to N more passes, until the share changes by less than "
+                        "'Nonlocal tolerance' (relative to its largest value): the converged "
+                        "(non-staggered) nonlocal model at this step. With IMPL-EX the stress of a "
+                        "step does not depend on the share (it uses the extrapolated damage), so a "
+                        "pass only re-evaluates the points (no linear solve). Ignored without a "
+                        "nonlocal material.");
+      prm.declare_entry("Nonlocal tolerance", "1e-4", Patterns::Double(0.),
+                        "Nonlocal iterations > 0: the passes stop when max |share change| / "
+                        "max |share| over all points is at most this.");
       prm.declare_entry("Control", "prescribed displacement",
                         Patterns::Selection("prescribed displacement|opening"),
                         "prescribed displacement: the pseudo time drives the prescribed "
@@ -158,6 +172,8 @@ namespace fracas
       max_attempts    = prm.get_integer("Maximum steps");
       verbose         = prm.get_bool("Verbose");
       implex_tol      = prm.get_double("IMPL-EX error tolerance");
+      nonlocal_iterations = prm.get_integer("Nonlocal iterations");
+      nonlocal_tol        = prm.get_double("Nonlocal tolerance");
       opening_control = prm.get("Control") == "opening";
       opening_probes  = Utilities::split_string_list(prm.get("Opening probes"));
       opening_comp    = prm.get("Opening component");
@@ -238,6 +254,8 @@ namespace fracas
     double            end_time = 1, initial_step = 0.02, max_step = 0.05, min_step = 1e-5,
                       rtol = 1e-6, atol = 1e-10, linear_tol = 1e-10, eroded_stiffness = 1e-6;
     double            implex_tol = 0.; // 0: no IMPL-EX error control
+    unsigned int      nonlocal_iterations = 0; // 0: the seed's staggered operator
+    double            nonlocal_tol        = 1e-4;
     bool              opening_control = false;
     std::vector<std::string> opening_probes;
     std::string       opening_comp = "x";
@@ -360,7 +378,9 @@ namespace fracas
     };
 
     unsigned long linear_total = 0, newton_total = 0, solves = 0, cutbacks_total = 0,
-                  qp_updates = 0, n_steps = 0, attempts = 0, nonlocal_passes = 0;
+                  qp_updates = 0, n_steps = 0, attempts = 0, nonlocal_passes = 0,
+                  nonlocal_extra_passes = 0, nonlocal_unconverged_steps = 0;
+    double        nonlocal_change_max = 0.; // the largest final share change of a step
     unsigned int  max_iters_step = 0;
     unsigned long implex_rejections = 0, implex_forced = 0;
     double        max_implex_error  = 0.;
@@ -491,6 +511,8 @@ namespace fracas
         double       res = 0, ref = 0;
         bool         converged = false;
         std::string  why;
+        unsigned int nl_pass   = 0;
+        double       nl_change = 0.;
         lambda_step        = lambda_conv;
         bool lambda_final  = false;
         try
@@ -549,6 +571,28 @@ namespace fracas
                   throw StepFailure{"non-finite residual"};
                 if (res <= rtol * std::max(ref, ref_history) + atol)
                   {
+                    // Nonlocal iterations: the share from this step's own values, and again.
+                    if (P.nonlocal && nl_pass < nonlocal_iterations)
+                      {
+                        {
+                          TimerOutput::Scope s(timer, "nonlocal pre-pass");
+                          nl_change = P.nonlocal->refresh();
+                        }
+                        ++nl_pass;
+                        ++nonlocal_extra_passes;
+                        if (nl_change > nonlocal_tol)
+                          {
+                            totals = evaluate(u, t_new, h, false);
+                            qp_updates += totals.qp_updates;
+                            res = residual(ref);
+                            if (!(res <= rtol * std::max(ref, ref_history) + atol))
+                              {
+                                totals = evaluate(u, t_new, h, true);
+                                qp_updates += totals.qp_updates;
+                              }
+                            continue;
+                          }
+                      }
                     converged = true;
                     break;
                   }
@@ -652,6 +696,13 @@ namespace fracas
             continue;
           }
 
+        if (nonlocal_iterations > 0 && P.nonlocal)
+          {
+            if (nl_change > nonlocal_tol)
+              ++nonlocal_unconverged_steps;
+            nonlocal_change_max = std::max(nonlocal_change_max, nl_change);
+          }
+
         // IMPL-EX error control: the largest |w - w~| of the step's trial state (collective).
         double implex_error = 0.;
         if (implex_tol > 0.)
@@ -740,6 +791,15 @@ namespace fracas
     summary.set("max_newton_iterations_in_a_step", max_iters_step);
     summary.set("cutbacks", cutbacks_total);
     summary.set("nonlocal_pre_passes", nonlocal_passes);
+    if (nonlocal_iterations > 0 && P.nonlocal)
+      {
+        summary.set("nonlocal_iterations", nonlocal_iterations);
+        summary.set("nonlocal_tolerance", nonlocal_tol);
+        summary.set("nonlocal_extra_passes", nonlocal_extra_passes);
+        summary.set("nonlocal_extra_passes_per_step", n_steps > 0 ? double(nonlocal_extra_passes) / n_steps : 0.);
+        summary.set("nonlocal_steps_not_converged", nonlocal_unconverged_steps);
+        summary.set("nonlocal_final_change_max", nonlocal_change_max);
+      }
     if (implex_tol > 0.)
       {
         summary.set("implex_error_tolerance", implex_tol);

@@ -16,3 +16,7 @@ fracas_add_script_test(regression_four_point_bending_hinged ${CMAKE_CURRENT_SOUR
 # pivot's displacement prescribed; one crack localizes where equal plate displacements keep two;
 # refusals; 2 ranks = 1 rank.
 fracas_add_script_test(regression_four_point_bending_spreader ${CMAKE_CURRENT_SOURCE_DIR}/spreader.py "regression;fast")
+# Nonlocal iterations (Quasi-static newton/Nonlocal iterations): the share from the step's own
+# values until it converges; every step converged, the step error of the staggered share removed
+# (coarse beam, m = 2, two steps), 2 ranks = 1 rank, a negative count refused.
+fracas_add_script_test(regression_four_point_bending_nonlocal_iterations ${CMAKE_CURRENT_SOURCE_DIR}/nonlocal_iterations.py "regression;fast")

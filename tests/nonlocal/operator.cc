@@ -211,3 +211,61 @@ BOOST_AUTO_TEST_CASE(sparse_field_sums_only_the_rows_it_touches_and_equals_the_f
         BOOST_TEST(visited == n_all);
     }
 }
+
+BOOST_AUTO_TEST_CASE(point_field_refresh_averages_the_trial_values)
+{
+  // NonlocalPointField bound to committed and trial state vectors (slot 0: the field, 1: self
+  // weight, 2: share). update() averages the committed values; refresh() (the quasi-static
+  // integrator's 'Nonlocal iterations') the trial ones, reports the relative change of the
+  // shares, and leaves the self weights and the committed field alone.
+  const auto                         x = gauss_points(MPI_COMM_WORLD, true);
+  std::vector<std::vector<double>>   committed(x.size(), std::vector<double>(3, 0.)), trial = committed;
+  std::vector<std::vector<double> *> c, t;
+  const auto f0 = [](const Point<2> &p) { return std::sin(4 * p[0]) * std::exp(p[1]); };
+  const auto f1 = [](const Point<2> &p) { return std::sin(4 * p[0]) * std::exp(p[1]) + 0.1 * p[0]; };
+  for (unsigned int i = 0; i < x.size(); ++i)
+    {
+      committed[i][0] = f0(x[i]);
+      trial[i][0]     = f1(x[i]);
+      c.push_back(&committed[i]);
+      t.push_back(&trial[i]);
+    }
+  fracas::NonlocalRequest request;
+  request.enabled     = true;
+  request.radius      = R;
+  request.field       = {0};
+  request.self_weight = 1;
+  request.share       = 2;
+  fracas::NonlocalPointField<2> field(MPI_COMM_WORLD, x, c, request, t);
+  field.update();
+  std::vector<double> v0, v1, s, share0, share1;
+  for (unsigned int i = 0; i < x.size(); ++i)
+    {
+      v0.push_back(f0(x[i]));
+      v1.push_back(f1(x[i]));
+    }
+  field.op().apply(v0, 1, s, share0);
+  field.op().apply(v1, 1, s, share1);
+  double worst = 0, change = 0, scale = 0;
+  for (unsigned int i = 0; i < x.size(); ++i)
+    worst = std::max({worst, std::abs(committed[i][2] - share0[i]), std::abs(committed[i][1] - s[i])});
+  const double r = field.refresh();
+  for (unsigned int i = 0; i < x.size(); ++i)
+    {
+      worst  = std::max({worst, std::abs(committed[i][2] - share1[i]), std::abs(committed[i][1] - s[i]),
+                         std::abs(committed[i][0] - f0(x[i]))});
+      change = std::max(change, std::abs(share1[i] - share0[i]));
+      scale  = std::max(scale, std::abs(share1[i]));
+    }
+  worst  = Utilities::MPI::max(worst, MPI_COMM_WORLD);
+  change = Utilities::MPI::max(change, MPI_COMM_WORLD);
+  scale  = Utilities::MPI::max(scale, MPI_COMM_WORLD);
+  BOOST_TEST(worst < 1e-14);
+  BOOST_TEST(change > 0.);
+  BOOST_TEST(std::abs(r - change / scale) < 1e-14);
+  // Again with the same trial values: nothing changes.
+  BOOST_TEST(field.refresh() == 0.);
+  // Built without trial states, refresh() is refused.
+  fracas::NonlocalPointField<2> no_trial(MPI_COMM_WORLD, x, c, request);
+  BOOST_CHECK_THROW(no_trial.refresh(), std::logic_error);
+}

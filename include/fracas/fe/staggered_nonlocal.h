@@ -105,17 +105,29 @@ namespace fracas
   {
   public:
     NonlocalPointField(MPI_Comm comm, const std::vector<dealii::Point<dim>> &positions,
-                       std::vector<std::vector<double> *> committed, const NonlocalRequest &request);
+                       std::vector<std::vector<double> *> committed, const NonlocalRequest &request,
+                       std::vector<std::vector<double> *> trial = {});
     void                          update();
+    /** One more pass of the operator within a step (the quasi-static integrator's 'Nonlocal
+        iterations', not in the seed): the shares are recomputed from the points' *trial*
+        values trial[field[i]] (the state of the step being solved) instead of the converged
+        ones, and written into committed[share + i] (the self weights do not change). Returns
+        max |share_new - share_old| / max |share_new| over all points of all ranks (0 when every
+        share is zero). Needs the trial states given to the constructor. Collective. */
+    double                        refresh();
     const StaggeredNonlocal<dim> &op() const { return nonlocal; }
     /** Pre-passes run, and the rows summed over all of them (owned points of this rank). */
     unsigned long n_updates() const { return updates; }
     double        rows_visited_total() const { return rows_visited_sum; }
 
   private:
+    /** The operator on the values field[i] of the given states: self_weights and shares. */
+    void apply_from(const std::vector<std::vector<double> *> &from);
+
     StaggeredNonlocal<dim>             nonlocal;
-    std::vector<std::vector<double> *> committed;
+    std::vector<std::vector<double> *> committed, trial;
     NonlocalRequest                    request;
+    MPI_Comm                           comm;
     std::vector<double>                values, self_weights, shares;
     unsigned long                      updates          = 0;
     double                             rows_visited_sum = 0.;
