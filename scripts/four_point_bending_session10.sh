@@ -41,6 +41,7 @@ for m in coarse:it6_c:it6_m2c medium:it6_m1:it6_m2 fine:it6_m1f:it6_m2f extra_fi
 done
 runs+=(--run "medium,staggered_nonlocal_iterated,0.078125,1:$OUT/it6_m1_78/staggered_nonlocal-medium")
 runs+=(--run "medium,staggered_nonlocal_iterated,0.078125,2:$OUT/it6_m2_78/staggered_nonlocal-medium")
+runs+=(--run "extra_fine,rescaling,0.15625,1:$OUT/r156_xf/rescaling-extra_fine")
 CSV=results/four_point_bending_nonlocal_iterations.csv
 /usr/bin/python3 scripts/four_point_bending_runs_table.py --csv $CSV "${runs[@]}"
 /usr/bin/python3 scripts/four_point_bending_nonlocal_iterations.py --csv $CSV \

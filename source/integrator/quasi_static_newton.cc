@@ -126,7 +126,7 @@ namespace fracas
                         "'Nonlocal tolerance' (relative to its largest value): the converged "
                         "(non-staggered) nonlocal model at this step. With IMPL-EX the stress of a "
                         "step does not depend on the share (it uses the extrapolated damage), so a "
-                        "pass only re-evaluates the points (no linear solve). Ignored without a "
+                        "pass only re-evaluates the points (no linear solve). N > 0 needs a "
                         "nonlocal material.");
       prm.declare_entry("Nonlocal tolerance", "1e-4", Patterns::Double(0.),
                         "Nonlocal iterations > 0: the passes stop when max |share change| / "
@@ -206,6 +206,11 @@ namespace fracas
         throw InputError("Material model/Model name",
                          "the quasi-static newton integrator linearizes only the 'corotational' "
                          "finite-strain material");
+      if (nonlocal_iterations > 0 && !P.nonlocal)
+        throw InputError(base + "Nonlocal iterations",
+                         "iterates the staggered nonlocal share, but the material has no nonlocal "
+                         "operator (Material model/Orthotropic damage/Regularization = staggered "
+                         "nonlocal); set 0");
       // The IMPL-EX error control reads the implicit and the extrapolated damage by name.
       implex_index.clear();
       if (implex_tol > 0. || opening_control)

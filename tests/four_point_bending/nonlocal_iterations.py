@@ -13,7 +13,8 @@ Coarse four-point beam, spreader b = 0.51, over-nonlocal m = 2, IMPL-EX (the prm
 (iii) at the smaller step the two schemes are closer together than at the larger one (both tend
       to the same limit);
 (iv)  2 ranks give the one-rank answer with the iterations (load curve to 1e-8 of the peak);
-(v)   a negative iteration count is refused with exit 2, naming the parameter."""
+(v)   a negative iteration count, and iterations with a material that has no nonlocal operator
+      (rescaling), are refused with exit 2, naming the parameter, before any output."""
 import os
 import sys
 
@@ -84,5 +85,10 @@ if rc == 0 and (0.005, 50) in curves:
 # (v) refusal
 rc, so, se, out = run(PRM, BASE + [QS + "Nonlocal iterations=-1"], out=os.path.join(SCRATCH, "nl_iter_bad"))
 check(rc == 2 and "Nonlocal iterations" in se, "a negative iteration count: exit 2 naming the parameter (rc=%d) %s"
+      % (rc, se[-200:]))
+rc, so, se, out = run(PRM, plates(5e-4) + ["Material model/Orthotropic damage/Regularization=rescaling",
+                                           QS + "Nonlocal iterations=5"], out=os.path.join(SCRATCH, "nl_iter_resc"))
+check(rc == 2 and "Nonlocal iterations" in se and not os.path.exists(out),
+      "iterations without a nonlocal operator: exit 2 naming the parameter, nothing written (rc=%d) %s"
       % (rc, se[-200:]))
 finish()
