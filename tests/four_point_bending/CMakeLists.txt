@@ -20,3 +20,7 @@ fracas_add_script_test(regression_four_point_bending_spreader ${CMAKE_CURRENT_SO
 # values until it converges; every step converged, the step error of the staggered share removed
 # (coarse beam, m = 2, two steps), 2 ranks = 1 rank, a negative count refused.
 fracas_add_script_test(regression_four_point_bending_nonlocal_iterations ${CMAKE_CURRENT_SOURCE_DIR}/nonlocal_iterations.py "regression;fast")
+# Opening control with the IMPL-EX error control (session 11): the nonlocal beam's snap-back is
+# followed (no 100 N one-step load drop, no falling dissipation) where displacement control
+# crosses it in a few overshooting steps; the peak is the same.
+fracas_add_script_test(regression_four_point_bending_error_control ${CMAKE_CURRENT_SOURCE_DIR}/error_control.py "regression;fast")
