@@ -9,7 +9,8 @@
 # 0.02, 0.01; Minimum step 1e-7), which cuts the steps where the extrapolated damage runs away
 # from the implicit one, so the snap-back is followed instead of being crossed in a few
 # overshooting steps: nonlocal (share converged) on coarse / medium / fine / extra fine, the
-# seed's staggered share (Nonlocal iterations = 0) at 0.02 and rescaling on coarse / medium / fine (tolerance 0.02 on the extra fine mesh was not run in session 11).
+# seed's staggered share (Nonlocal iterations = 0) and rescaling on coarse / medium / fine (the
+# extra fine runs were not finished in session 11).
 # Third block: medium and fine with 50 VTU frames, displacement control and opening + error
 # control 0.02, for the bottom crack cell's history.
 # First block about 1 h 5 min on one core (extra fine: 18 min at 0.3125 um, 29 min at 0.156 um),
@@ -46,7 +47,8 @@ if [ -z "$TABLES_ONLY" ]; then
   E="${Q}Minimum step=1e-7"
   for r in nonlocal:05:coarse nonlocal:05:medium nonlocal:05:fine nonlocal:05:extra_fine nonlocal:02:coarse \
            nonlocal:02:medium nonlocal:02:fine nonlocal:02:extra_fine nonlocal:01:medium nonlocal:01:fine rescaling:05:coarse rescaling:05:medium rescaling:05:fine rescaling:02:coarse rescaling:02:medium rescaling:02:fine \
-           staggered:02:coarse staggered:02:medium staggered:02:fine; do
+           staggered:02:coarse staggered:02:medium staggered:02:fine staggered:05:coarse staggered:05:medium \
+           staggered:05:fine staggered:01:coarse staggered:01:medium staggered:01:fine nonlocal:01:coarse; do
     IFS=: read -r kind tol mesh <<< "$r"
     if [ $kind = nonlocal ]; then name=ocerr${tol}_$mesh; method=staggered_nonlocal; extra=("${NI[@]}")
     elif [ $kind = staggered ]; then name=socerr${tol}_$mesh; method=staggered_nonlocal; extra=()
@@ -83,7 +85,7 @@ T="bash scripts/four_point_bending_session11.sh, build of 5c28f38; spreader 0.50
   --label "staggered_nonlocal_iterated=displacement control" \
   --label "staggered_nonlocal_iterated_opening_control=opening control" "${runs[@]}"
 runs=()
-for r in nonlocal:05 nonlocal:02 nonlocal:01 staggered:02 rescaling:05 rescaling:02; do
+for r in nonlocal:05 nonlocal:02 nonlocal:01 staggered:05 staggered:02 staggered:01 rescaling:05 rescaling:02; do
   IFS=: read -r kind tol <<< "$r"
   for mesh in coarse medium fine extra_fine; do
     if [ $kind = nonlocal ]; then d=$OUT/ocerr${tol}_$mesh/staggered_nonlocal-$mesh; m=staggered_nonlocal_iterated
