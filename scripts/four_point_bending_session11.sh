@@ -41,6 +41,10 @@ if [ -z "$TABLES_ONLY" ]; then
     IFS=: read -r name mesh step <<< "$r"
     if wanted $name; then study $name $mesh staggered_nonlocal $step $SP "${NI[@]}"; fi
   done
+  # rescaling under displacement control, for its dissipation increments
+  for mesh in medium fine; do
+    if wanted resc_$mesh; then study resc_$mesh $mesh rescaling 0.0003125 $SP; fi
+  done
   for mesh in medium fine; do
     if wanted oc_$mesh; then study oc_$mesh $mesh staggered_nonlocal 0.0003125 $SP "${NI[@]}" "${OC[@]}"; fi
   done
@@ -78,12 +82,16 @@ done
 for mesh in medium fine; do
   runs+=(--run "$mesh,staggered_nonlocal_iterated_opening_control,0.3125,1:$OUT/oc_$mesh/staggered_nonlocal-$mesh")
 done
-T="bash scripts/four_point_bending_session11.sh, build of 5c28f38; spreader 0.505, IMPL-EX, nonlocal m = 1 with the share converged"
+for mesh in medium fine; do
+  runs+=(--run "$mesh,rescaling,0.3125,1:$OUT/resc_$mesh/rescaling-$mesh")
+done
+T="bash scripts/four_point_bending_session11.sh, build of 5c28f38; spreader 0.505, IMPL-EX, nonlocal m = 1 with the share converged unless marked"
 /usr/bin/python3 scripts/four_point_bending_step_convergence.py \
   --csv results/four_point_bending_step_convergence.csv \
   --png results/four_point_bending_step_convergence.png --title "$T" \
-  --label "staggered_nonlocal_iterated=displacement control" \
-  --label "staggered_nonlocal_iterated_opening_control=opening control" "${runs[@]}"
+  --label "staggered_nonlocal_iterated=nonlocal, displacement control" \
+  --label "staggered_nonlocal_iterated_opening_control=nonlocal, opening control" \
+  --label "rescaling=rescaling, displacement control" "${runs[@]}"
 runs=()
 for r in nonlocal:05 nonlocal:02 nonlocal:01 staggered:05 staggered:02 staggered:01 rescaling:05 rescaling:02; do
   IFS=: read -r kind tol <<< "$r"
