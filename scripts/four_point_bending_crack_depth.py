@@ -20,11 +20,10 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import four_point_bending_nonlocal_profiles as prof  # noqa: E402
-from four_point_bending_crack_history import frames, plate_displacement  # noqa: E402
+from four_point_bending_crack_history import HALVES, frames, plate_displacement  # noqa: E402
 
 B = 0.015
 TAIL = 0.0109 / 0.144
-HALVES = ((33., 55.), (55., 77.))
 BAND = 1.25  # mm
 
 

@@ -11,10 +11,13 @@ softening strain k_s of the last frame in the cracked half, 33-55 or 55-77 mm):
             share_column (the cells above and below, |x_j - x_i| < h / 2) and share_row (the rest);
   opening   the row's inelastic opening sum(k_s h) over the cells within R of the crack and
             l_eff = opening / x;
-  G_row     the work of the crack traction on that opening, the integral of sxx d(opening) over
-            the frames (J/m^2), to set against the law's fracture energy (h_ref times the area under
-            the law, 492 J/m^2 with the prm's law; the 1D bar of the same law and R dissipates
-            529 J/m^2, scripts/crack_band_beam_law.sh).
+  law_work  the energy per crack section (J/m^2) that the law would take along the cell's path of x
+            from the previous frame, l_eff times the integral of f(x) dx over that stretch (l_eff
+            the mean of the two frames'), and law_work_total its sum: what a followed path costs.
+            Where a step crosses a snap-back between two frames the run spends less than that
+            (the released elastic energy only). Compare h_ref times the area under the law,
+            492 J/m^2; the 1D bar of the same law and R dissipates 529 J/m^2
+            (scripts/crack_band_beam_law.sh).
 
     /usr/bin/python3 scripts/four_point_bending_crack_history.py --run "label:output_dir" [--run ...] \\
         --csv results/....csv [--png results/....png]
@@ -37,9 +40,18 @@ NAMES = ["softening strain 1", "nonlocal neighbour share 1", "nonlocal self weig
          "regularized effective strain 1", "stress_xx"]
 
 
+HALVES = ((33., 55.), (55., 77.))  # the two plate-side halves of the constant-moment zone (mm)
+
+
 def law(x):
     xs, fs = zip(*LAW)
     return float(np.interp(x, xs, fs, right=0.))
+
+
+def law_integral(x0, x1):
+    """The integral of the law f(x) dx from x0 to x1 (MPa; exact for the piecewise-linear law)."""
+    xs = sorted({x0, x1} | {b for b, _ in LAW if x0 < b < x1})
+    return float(np.trapz([law(v) for v in xs], xs)) if x1 > x0 else 0.
 
 
 def frames(out):
@@ -65,9 +77,8 @@ def history(label, out, end_disp):
     x, y = last["x"] * 1e3, last["y"] * 1e3
     ys = np.unique(np.round(y, 6))
     bottom = np.isclose(y, ys[0])
-    halves = [(lo, hi) for lo, hi in ((33., 55.), (55., 77.))]
     ks = last["softening strain 1"]
-    lo, hi = max(halves, key=lambda b: ks[bottom & (x > b[0]) & (x < b[1])].sum())
+    lo, hi = max(HALVES, key=lambda b: ks[bottom & (x > b[0]) & (x < b[1])].sum())
     row = np.where(bottom & (x > lo) & (x < hi))[0]
     i = row[np.argmax(ks[row])]
     h = float(np.median(np.diff(np.sort(x[row]))))
@@ -75,27 +86,31 @@ def history(label, out, end_disp):
     r2 = (x - x[i]) ** 2 + (y - y[i]) ** 2
     wgt = np.where(r2 < R * R, (1. - r2 / (R * R)) ** 2, 0.)  # equal cell areas: the area cancels
     column = np.abs(x - x[i]) < 0.5 * h
+    others = wgt.copy()
+    others[i] = 0.
     rows, G, prev = [], 0., None
     for t, vtu in fr:
         F = prof.cell_fields(vtu, NAMES)
         k = F["softening strain 1"]
-        others = wgt.copy()
-        others[i] = 0.
         c_est = float((others * k).sum() / wgt.sum())
         c_col = float((others * column * k).sum() / wgt.sum())
         opening = float(k[near].sum() * h)  # mm
         s = float(F["stress_xx"][i] / 1e6)
         xr = float(F["regularized effective strain 1"][i])
-        if prev is not None:
-            G += 0.5 * (s + prev[0]) * (opening - prev[1]) * 1e3  # MPa mm = 1e3 J/m^2
-        prev = (s, opening)
+        l_eff = opening / xr if xr > 0 else float("nan")
+        dG = 0.
+        if prev is not None and xr > prev[0] and prev[1] > 0.:
+            dG = 0.5 * (l_eff + prev[1]) * law_integral(prev[0], xr) * 1e3  # MPa mm = 1e3 J/m^2
+        G += dG
+        if opening > 0.:
+            prev = (xr, l_eff)
         rows.append(dict(run=label, disp_mm="%.4f" % disp(t), cell_x_mm="%.3f" % x[i],
                          sxx_MPa="%.4f" % s, law_at_x_MPa="%.4f" % law(xr), x="%.5g" % xr,
                          self_part="%.5g" % (F["nonlocal self weight"][i] * k[i]),
                          share="%.5g" % F["nonlocal neighbour share 1"][i], share_est="%.5g" % c_est,
                          share_column="%.5g" % c_col, share_row="%.5g" % (c_est - c_col),
-                         opening_mm="%.5f" % opening, l_eff_mm="%.3f" % (opening / xr if xr > 0 else float("nan")),
-                         G_row_J_m2="%.1f" % G))
+                         opening_mm="%.5f" % opening, l_eff_mm="%.3f" % l_eff,
+                         law_work_J_m2="%.1f" % dG, law_work_total_J_m2="%.1f" % G))
     return rows
 
 

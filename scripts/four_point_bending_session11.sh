@@ -50,7 +50,9 @@ if [ -z "$TABLES_ONLY" ]; then
   done
   E="${Q}Minimum step=1e-7"
   for r in nonlocal:05:coarse nonlocal:05:medium nonlocal:05:fine nonlocal:05:extra_fine nonlocal:02:coarse \
-           nonlocal:02:medium nonlocal:02:fine nonlocal:02:extra_fine nonlocal:01:medium nonlocal:01:fine rescaling:05:coarse rescaling:05:medium rescaling:05:fine rescaling:02:coarse rescaling:02:medium rescaling:02:fine \
+           nonlocal:02:medium nonlocal:02:fine nonlocal:02:extra_fine nonlocal:01:medium nonlocal:01:fine \
+           rescaling:05:coarse rescaling:05:medium rescaling:05:fine rescaling:02:coarse rescaling:02:medium \
+           rescaling:02:fine \
            staggered:02:coarse staggered:02:medium staggered:02:fine staggered:05:coarse staggered:05:medium \
            staggered:05:fine staggered:01:coarse staggered:01:medium staggered:01:fine nonlocal:01:coarse; do
     IFS=: read -r kind tol mesh <<< "$r"

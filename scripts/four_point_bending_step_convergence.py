@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""Tables and figure of the session-11 study (scripts/four_point_bending_session11.sh): the nonlocal
-beam (m = 1, share converged in every step) at several load steps per mesh.
+"""Tables and figures of the session-11 study (scripts/four_point_bending_session11.sh): runs of the
+four-point beam per mesh, grouped by method and load step (the step study under displacement
+control, and the opening + IMPL-EX error control runs).
 
     /usr/bin/python3 scripts/four_point_bending_step_convergence.py --csv CSV --png PNG \\
         --run "mesh,method,step_um,m:output_dir" [--run ...]
