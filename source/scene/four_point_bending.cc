@@ -29,8 +29,19 @@
 // damage > 0.9) and the rest (diffuse damage), and give the width in cells of each of the two
 // widest crack columns at mid-depth (cells with damage > 0.9 in the middle row, grouped into
 // contiguous runs), to tell a crack band one element wide from a wider one.
+//
+// Imperfection (optional, "Imperfection depth fraction" > 0): the beam is made shallower by that
+// fraction of its depth in a smooth bump, the cosine 0.5 (1 + cos(pi (x - x_i) / w)) for
+// |x - x_i| < w (x_i "Imperfection position", w "Imperfection half width"); the bottom face rises
+// and every node moves up in proportion to its distance from the top, so the loading plates are
+// untouched. The bump is a function of x, the same on every mesh, and decides where in the
+// constant-moment zone the crack localizes instead of leaving it to round-off and to the solver's
+// path (with rescaling on fine meshes the diffuse damage before localization depends on it).
+// The cells in the bump are slightly trapezoidal, so damage_cells.csv's dissipated (h_e^2 / n
+// points) is exact there only to the imperfection's order.
 #include <deal.II/base/utilities.h>
 #include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/tria.h>
 
 #include <fracas/core/input_error.h>
@@ -67,6 +78,13 @@ namespace fracas
                         "0.3125 mm (R/h = 8.3 for the nonlocal studies), custom: 'Element size'.");
       prm.declare_entry("Element size", "0.0025", Patterns::Double(0.),
                         "Target element edge (m) with Mesh = custom.");
+      prm.declare_entry("Imperfection depth fraction", "0", Patterns::Double(0., 0.2),
+                        "Reduction of the depth at the imperfection's centre, as a fraction of "
+                        "the depth (0: none). A smooth cosine bump on the bottom face.");
+      prm.declare_entry("Imperfection position", "-1", Patterns::Double(),
+                        "x of the imperfection's centre (m); negative: midspan.");
+      prm.declare_entry("Imperfection half width", "0.005", Patterns::Double(0.),
+                        "Half width w of the cosine bump (m).");
     }
     void parse_parameters(ParameterHandler &prm) override
     {
@@ -87,6 +105,19 @@ namespace fracas
       require(plate > 0 && plate < 0.5 * (span - load_span) && 0.5 * (length - span) >= 0.5 * plate,
               sec + "Plate width", "the patches must fit between the supports and loads and on the beam");
       require(h > 0 && h <= depth, sec + "Element size", "must be positive and at most the depth");
+      imp_depth = prm.get_double("Imperfection depth fraction");
+      imp_x     = prm.get_double("Imperfection position");
+      if (imp_x < 0.)
+        imp_x = 0.5 * length;
+      imp_w = prm.get_double("Imperfection half width");
+      if (imp_depth > 0.)
+        {
+          require(imp_w > 0., sec + "Imperfection half width", "must be positive");
+          require(imp_x - imp_w >= x_load() + 0.5 * plate - 1e-12 * length &&
+                    imp_x + imp_w <= length - x_load() - 0.5 * plate + 1e-12 * length,
+                  sec + "Imperfection position",
+                  "the bump (position +- half width) must lie between the loading plates");
+        }
     }
     double x_support() const { return 0.5 * (length - span); }
     double x_load() const { return 0.5 * (length - load_span); }
@@ -136,6 +167,16 @@ namespace fracas
               else if (face->boundary_id() == 2 && in_patch(xc, length - x_support()))
                 face->set_boundary_id(6);
             }
+      if (imp_depth > 0.)
+        GridTools::transform(
+          [&](const Point<dim> &p) {
+            Point<dim>   q = p;
+            const double s = (p[0] - imp_x) / imp_w;
+            if (std::abs(s) < 1.)
+              q[1] += imp_depth * 0.5 * (1. + std::cos(M_PI * s)) * (depth - p[1]);
+            return q;
+          },
+          serial);
       tria.copy_triangulation(serial);
     }
     std::map<std::string, types::boundary_id> boundary_names() const override
@@ -240,6 +281,7 @@ namespace fracas
       metrics.set("widest_crack_cells", runs.empty() ? 0UL : static_cast<unsigned long>(runs[0]));
       metrics.set("second_crack_cells", runs.size() < 2 ? 0UL : static_cast<unsigned long>(runs[1]));
       metrics.set("thickness", thickness);
+      metrics.set("imperfection_depth_fraction", imp_depth);
       metrics.set("element_size_target", h);
       metrics.set("x_support", x_support());
       metrics.set("x_load_left", x_load());
@@ -254,7 +296,7 @@ namespace fracas
 
   private:
     double length = 0.11, depth = 0.015, thickness = 0.015, span = 0.1, load_span = 0.1 / 3,
-           plate = 2.5e-3, h = 2.5e-3;
+           plate = 2.5e-3, h = 2.5e-3, imp_depth = 0., imp_x = 0.055, imp_w = 5e-3;
   };
 } // namespace fracas
 

@@ -24,3 +24,6 @@ fracas_add_script_test(regression_four_point_bending_nonlocal_iterations ${CMAKE
 # followed (no 100 N one-step load drop, no falling dissipation) where displacement control
 # crosses it in a few overshooting steps; the peak is the same.
 fracas_add_script_test(regression_four_point_bending_error_control ${CMAKE_CURRENT_SOURCE_DIR}/error_control.py "regression;fast")
+# Geometric imperfection (Scene/Four point bending/Imperfection depth fraction, session 12): the
+# crack localizes at the bump on the coarse rescaled beam, away from it without; refusals.
+fracas_add_script_test(regression_four_point_bending_imperfection ${CMAKE_CURRENT_SOURCE_DIR}/imperfection.py "regression;fast")
