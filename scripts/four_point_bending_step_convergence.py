@@ -22,6 +22,7 @@ and for the extrapolated values.
 """
 import argparse
 import csv
+import json
 import os
 import sys
 
@@ -127,6 +128,9 @@ def main():
     ap.add_argument("--png", default=None)
     ap.add_argument("--label", action="append", default=[], help="method=legend text")
     ap.add_argument("--title", default="", help="figure title (the command and commit that made it)")
+    ap.add_argument("--localization", action="store_true",
+                    help="add the crack's position (crack_x_mm: the most damaged cell) and the share of the "
+                         "dissipation outside the cracked cells (diffuse_share: damage <= 0.9) from summary.json")
     a = ap.parse_args()
     a.labels = dict(l.split("=", 1) for l in a.label)
     rows = [rt.row(s, a.end_displacement) for s in a.run]
@@ -138,6 +142,12 @@ def main():
         r["steps_negative_dissipation"] = int((dD < 0.).sum())
         r["largest_load_drop_N"] = "%.2f" % -np.diff(P).min()
         r["observed_order"] = ""
+        if a.localization:
+            with open(os.path.join(spec.split(":", 1)[1], "summary.json")) as f:
+                m = json.load(f)["metrics"]
+            r["crack_x_mm"] = "%.2f" % (1e3 * m["max_damage_x"])
+            tot = m["dissipated_cracked_cells"] + m["dissipated_other_cells"]
+            r["diffuse_share"] = "%.3f" % (m["dissipated_other_cells"] / tot if tot > 0. else float("nan"))
     ext = extrapolated(rows)
     with open(a.csv, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
