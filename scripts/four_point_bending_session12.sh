@@ -12,8 +12,10 @@
 # session-11 rescaled runs without the bump (unif_*).
 #   bash scripts/four_point_bending_session12.sh [build/fracas]     (OUT=output/fpb12 by default)
 #   ONLY="name ..." runs the named ones only; TABLES_ONLY=1 rebuilds the tables.
-# About 40 min on one core (the nonlocal fine run 10 min, the rescaled fine runs 2-3 min each).
-# Writes results/four_point_bending_imperfection.{csv,png}.
+# About 1 h on one core (the nonlocal fine run 10 min, disp_fine 12 min, the rescaled fine runs 2-3 min
+# each) plus the extra fine runs (more than an hour each; neither finished in session 12).
+# Writes results/four_point_bending_imperfection.{csv,png} and the rescaled fine beam's bottom row of
+# cells, results/four_point_bending_imperfection_bottom_row.csv.
 set -e
 cd "$(dirname "$0")/.."
 FRACAS=${1:-build/fracas}
@@ -43,6 +45,8 @@ if [ -z "$TABLES_ONLY" ]; then
   done
   # the bump under displacement control at 0.078 um steps (session 9's rescaling setting), medium
   if wanted id_medium; then study id_medium medium rescaling 0.000078125 $SP --set "$I"; fi
+  # session 9's s505_78f redone (fine, no bump, displacement control at 0.078 um), for its bottom row
+  if wanted disp_fine; then study disp_fine fine rescaling 0.000078125 $SP; fi
   if [ -n "$ONLY" ]; then exit 0; fi
 fi
 runs=()
@@ -50,7 +54,9 @@ for r in $RUNS; do
   IFS=: read -r name method tol mesh imp <<< "$r"
   d=$OUT/$name/$method-$mesh
   tag=${method}_opening_error_0.$tol; [ $imp = 1 ] && tag=${tag}_imperfection
-  if [ -f $d/summary.json ]; then runs+=(--run "$mesh,$tag,0.3125,1:$d"); fi
+  # a run stopped before its end (no summary.json; the md says which) is tabled up to where it got
+  if [ -f $d/summary.json ]; then runs+=(--run "$mesh,$tag,0.3125,1:$d")
+  elif [ -f $d/history.csv ]; then runs+=(--run "$mesh,${tag}_stopped,0.3125,1:$d"); fi
 done
 [ -f $OUT/id_medium/rescaling-medium/summary.json ] && \
   runs+=(--run "medium,rescaling_displacement_control_imperfection,0.078125,1:$OUT/id_medium/rescaling-medium")
@@ -58,10 +64,16 @@ L=(--label "rescaling_displacement_control_imperfection=rescaling, bump, displac
 for t in 05 02 01; do
   L+=(--label "rescaling_opening_error_0.${t}_imperfection=rescaling, bump, tol 0.$t")
   L+=(--label "staggered_nonlocal_opening_error_0.${t}_imperfection=nonlocal (seed share), bump, tol 0.$t")
+  L+=(--label "staggered_nonlocal_opening_error_0.${t}_imperfection_stopped=nonlocal (seed share), bump, tol 0.$t, stopped")
+  L+=(--label "rescaling_opening_error_0.${t}_imperfection_stopped=rescaling, bump, tol 0.$t, stopped")
   L+=(--label "none_opening_error_0.${t}_imperfection=none, bump, tol 0.$t")
   L+=(--label "rescaling_opening_error_0.$t=rescaling, no bump, tol 0.$t")
 done
 T="bash scripts/four_point_bending_session12.sh, build of $(git rev-parse --short HEAD); spreader 0.505, IMPL-EX, opening + error control, bump 1 % of the depth"
-/usr/bin/python3 scripts/four_point_bending_step_convergence.py --localization \
+/usr/bin/python3 scripts/four_point_bending_step_convergence.py --localization --opening-mm 0.1,0.12,0.15,0.2,0.3 \
   --csv results/four_point_bending_imperfection.csv \
   --png results/four_point_bending_imperfection.png --title "$T" "${L[@]}" "${runs[@]}"
+/usr/bin/python3 scripts/four_point_bending_bottom_row.py --csv results/four_point_bending_imperfection_bottom_row.csv \
+  --run "fine no bump opening+error 0.05:$OUT/unif05_fine/rescaling-fine" \
+  --run "fine no bump displacement 0.078um:$OUT/disp_fine/rescaling-fine" \
+  --run "fine bump opening+error 0.02:$OUT/i02_fine/rescaling-fine"

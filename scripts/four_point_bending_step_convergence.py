@@ -131,6 +131,11 @@ def main():
     ap.add_argument("--localization", action="store_true",
                     help="add the crack's position (crack_x_mm: the most damaged cell) and the share of the "
                          "dissipation outside the cracked cells (diffuse_share: damage <= 0.9) from summary.json")
+    ap.add_argument("--opening-mm", default="",
+                    help="comma-separated openings (mm; opening-controlled runs: Opening end * time, with "
+                         "Opening end = 1 mm) at which to add the dissipation, monotone in the opening where the "
+                         "plate displacement is not: columns dissipated_at_opening_<v>mm_J, empty past the "
+                         "run's end")
     a = ap.parse_args()
     a.labels = dict(l.split("=", 1) for l in a.label)
     rows = [rt.row(s, a.end_displacement) for s in a.run]
@@ -142,12 +147,21 @@ def main():
         r["steps_negative_dissipation"] = int((dD < 0.).sum())
         r["largest_load_drop_N"] = "%.2f" % -np.diff(P).min()
         r["observed_order"] = ""
-        if a.localization:
-            with open(os.path.join(spec.split(":", 1)[1], "summary.json")) as f:
-                m = json.load(f)["metrics"]
-            r["crack_x_mm"] = "%.2f" % (1e3 * m["max_damage_x"])
-            tot = m["dissipated_cracked_cells"] + m["dissipated_other_cells"]
-            r["diffuse_share"] = "%.3f" % (m["dissipated_other_cells"] / tot if tot > 0. else float("nan"))
+        for v in [x for x in a.opening_mm.split(",") if x]:
+            with open(os.path.join(spec.split(":", 1)[1], "history.csv")) as f:
+                h = list(csv.DictReader(f))
+            t = np.array([float(q["time"]) for q in h])  # opening / Opening end (1 mm)
+            ok = "opening" in r["method"] and t[-1] >= float(v)  # time is the opening under opening control only
+            r["dissipated_at_opening_%smm_J" % v] = ("%.6g" % np.interp(float(v), t, D)) if ok else ""
+        if a.localization:  # empty for a run stopped before its end (no summary.json)
+            r["crack_x_mm"] = r["diffuse_share"] = ""
+            sj = os.path.join(spec.split(":", 1)[1], "summary.json")
+            if os.path.exists(sj):
+                with open(sj) as f:
+                    m = json.load(f)["metrics"]
+                r["crack_x_mm"] = "%.2f" % (1e3 * m["max_damage_x"])
+                tot = m["dissipated_cracked_cells"] + m["dissipated_other_cells"]
+                r["diffuse_share"] = "%.3f" % (m["dissipated_other_cells"] / tot if tot > 0. else float("nan"))
     ext = extrapolated(rows)
     with open(a.csv, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
