@@ -15,6 +15,8 @@ import numpy as np
 
 
 def bottom_row(out, x_lo=0.0396, x_hi=0.0704):
+    """x_lo / x_hi: the inner edges of the loading plates of the prm's beam (38.33 + 1.25 mm and
+    symmetric: 39.58 and 70.42 mm), rounded to 0.1 mm."""
     with open(os.path.join(out, "damage_cells.csv")) as f:
         r = np.array([[float(v) for v in row] for row in list(csv.reader(f))[1:]])
     xs = np.unique(np.round(r[:, 0], 9))

@@ -147,12 +147,13 @@ def main():
         r["steps_negative_dissipation"] = int((dD < 0.).sum())
         r["largest_load_drop_N"] = "%.2f" % -np.diff(P).min()
         r["observed_order"] = ""
-        for v in [x for x in a.opening_mm.split(",") if x]:
+        levels = [float(x) for x in a.opening_mm.split(",") if x]
+        if levels:
             with open(os.path.join(spec.split(":", 1)[1], "history.csv")) as f:
-                h = list(csv.DictReader(f))
-            t = np.array([float(q["time"]) for q in h])  # opening / Opening end (1 mm)
-            ok = "opening" in r["method"] and t[-1] >= float(v)  # time is the opening under opening control only
-            r["dissipated_at_opening_%smm_J" % v] = ("%.6g" % np.interp(float(v), t, D)) if ok else ""
+                t = np.array([float(q["time"]) for q in csv.DictReader(f)])  # opening / Opening end (1 mm)
+        for v, name in zip(levels, [x for x in a.opening_mm.split(",") if x]):
+            ok = "opening" in r["method"] and t[-1] >= v  # time is the opening under opening control only
+            r["dissipated_at_opening_%smm_J" % name] = ("%.6g" % np.interp(v, t, D)) if ok else ""
         if a.localization:  # empty for a run stopped before its end (no summary.json)
             r["crack_x_mm"] = r["diffuse_share"] = ""
             sj = os.path.join(spec.split(":", 1)[1], "summary.json")
