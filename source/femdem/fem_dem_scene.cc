@@ -45,6 +45,11 @@ namespace fracas::femdem
     prm.declare_entry("Residual tolerance", "5e-3", Double(0),
                       "Equilibrium: largest nodal residual <= this x Confining pressure x element face area.");
     prm.declare_entry("Maximum iterations", "40", Integer(1), "Quasi-Newton iterations per increment.");
+    prm.declare_entry("Maximum cutbacks", "0", Integer(0, 10),
+                      "0: an increment that does not converge is committed as it is (counted in "
+                      "increments_not_converged). N > 0: if its residual is above 'Cutback residual factor' x "
+                      "the tolerance, it is discarded and applied in two halves, at most N levels deep.");
+    prm.declare_entry("Cutback residual factor", "10", Double(1), "See 'Maximum cutbacks'.");
     prm.declare_entry("Coarse damping ratio", "0", Double(0, 1), "xi^c of eqs. 2.65-2.66 (reported only).");
     prm.declare_entry("Stop after increment", "0", Integer(0), "0: run to the end; else stop after it.");
     prm.declare_entry("Checkpoint file", "", dealii::Patterns::Anything(),
@@ -83,6 +88,8 @@ namespace fracas::femdem
     tolerance        = prm.get_double("Residual tolerance");
     require(tolerance > 0, where + "Residual tolerance", "must be positive");
     max_iterations   = prm.get_integer("Maximum iterations");
+    max_cutbacks     = prm.get_integer("Maximum cutbacks");
+    cutback_factor   = prm.get_double("Cutback residual factor");
     coarse_damping   = prm.get_double("Coarse damping ratio");
     stop_after       = prm.get_integer("Stop after increment");
     checkpoint_file  = prm.get("Checkpoint file");
@@ -183,6 +190,7 @@ namespace fracas::femdem
       }
     box.set_boundary_conditions(d, p, ties);
     box.set_tolerance(tolerance, pressure, max_iterations);
+    box.set_cutbacks(max_cutbacks, cutback_factor);
     if (!restart_file.empty())
       {
         try
@@ -305,6 +313,7 @@ namespace fracas::femdem
         Json &m = ctx.summary->object("metrics");
         m.set("test", test).set("elements", box.n_points()).set("increments", box.n_increments());
         m.set("increments_not_converged", not_converged).set("quasi_newton_iterations", box.total_iterations());
+        m.set("increment_cutbacks", box.n_cutbacks_made());
         m.set("dem_steps", dem_steps());
         unsigned long updates = 0, unconv = 0, adoptions = 0, adoption_steps = 0;
         for (auto *x : dems)

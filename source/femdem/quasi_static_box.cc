@@ -151,26 +151,59 @@ namespace fracas::femdem
 
   void QuasiStaticBox::assemble_initial_jacobian()
   {
-    // K_0 = sum_e V B^T C B + hourglass stiffness, restricted to the free dofs, inverted
-    const auto      C = material.elastic_stiffness();
+    // K_0 = sum_e V B^T C B + hourglass stiffness, restricted to the free dofs (a tied group's
+    // rows and columns summed): inverted densely up to dense_limit_ free dofs, else factorized.
+    const auto     C  = material.elastic_stiffness();
+    const unsigned nf = unknowns.size();
+    auto element_entry = [&](unsigned a, unsigned b, unsigned i, unsigned k) {
+      double kab = 0.;
+      for (unsigned j = 0; j < 3; ++j)
+        for (unsigned l = 0; l < 3; ++l)
+          kab += dN[a][j] * C[i][j][k][l] * dN[b][l];
+      kab *= V;
+      if (i == k)
+        for (unsigned m = 0; m < 4; ++m)
+          kab += k_hg * gam[m][a] * gam[m][b];
+      return kab;
+    };
+    sparse = nf > dense_limit_;
+    qa.clear();
+    qb.clear();
+    if (sparse)
+      {
+        std::vector<int> unknown_of(n_dof, -1);
+        for (unsigned k = 0; k < nf; ++k)
+          for (const unsigned i : unknowns[k])
+            unknown_of[i] = k;
+        std::vector<Eigen::Triplet<double>> t;
+        t.reserve(std::size_t(el.size()) * 576);
+        for (const auto &e : el)
+          for (unsigned a = 0; a < 8; ++a)
+            for (unsigned b = 0; b < 8; ++b)
+              for (unsigned i = 0; i < 3; ++i)
+                for (unsigned k = 0; k < 3; ++k)
+                  {
+                    const int r = unknown_of[3 * e[a] + i], c = unknown_of[3 * e[b] + k];
+                    if (r >= 0 && c >= 0)
+                      t.emplace_back(r, c, element_entry(a, b, i, k));
+                  }
+        Eigen::SparseMatrix<double> Kf(nf, nf);
+        Kf.setFromTriplets(t.begin(), t.end());
+        K0f.compute(Kf);
+        if (K0f.info() != Eigen::Success)
+          throw std::runtime_error("QuasiStaticBox: the elastic stiffness K_0 could not be factorized "
+                                   "(not enough displacement conditions to fix the rigid-body motions?)");
+        Jinv.resize(0, 0);
+        K0inv.resize(0, 0);
+        return;
+      }
     Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n_dof, n_dof);
     for (const auto &e : el)
       for (unsigned a = 0; a < 8; ++a)
         for (unsigned b = 0; b < 8; ++b)
           for (unsigned i = 0; i < 3; ++i)
             for (unsigned k = 0; k < 3; ++k)
-              {
-                double kab = 0.;
-                for (unsigned j = 0; j < 3; ++j)
-                  for (unsigned l = 0; l < 3; ++l)
-                    kab += dN[a][j] * C[i][j][k][l] * dN[b][l];
-                kab *= V;
-                if (i == k)
-                  for (unsigned m = 0; m < 4; ++m)
-                    kab += k_hg * gam[m][a] * gam[m][b];
-                K(3 * e[a] + i, 3 * e[b] + k) += kab;
-              }
-    const unsigned  nf = unknowns.size();
+              K(3 * e[a] + i, 3 * e[b] + k) += element_entry(a, b, i, k);
     Eigen::MatrixXd Kf = Eigen::MatrixXd::Zero(nf, nf);
     for (unsigned i = 0; i < nf; ++i)
       for (unsigned j = 0; j < nf; ++j)
@@ -179,6 +212,53 @@ namespace fracas::femdem
             Kf(i, j) += K(a, b);
     Jinv  = nf ? Eigen::MatrixXd(Kf.inverse()) : Eigen::MatrixXd();
     K0inv = Jinv;
+  }
+
+  Eigen::VectorXd QuasiStaticBox::apply_inverse(const Eigen::VectorXd &v) const
+  {
+    if (!sparse)
+      return Jinv * v;
+    Eigen::VectorXd w = K0f.solve(v);
+    for (std::size_t i = 0; i < qa.size(); ++i)
+      w += qa[i] * qb[i].dot(v);
+    return w;
+  }
+
+  void QuasiStaticBox::broyden_update(const Eigen::VectorXd &s, const Eigen::VectorXd &y)
+  {
+    // good Broyden update of the inverse: J += (s - J y) (s^T J) / (s^T J y)
+    const Eigen::VectorXd Jy  = apply_inverse(y);
+    const double          den = s.dot(Jy);
+    if (!(std::abs(den) > 1e-300))
+      return;
+    if (!sparse)
+      {
+        Jinv += (s - Jy) * (s.transpose() * Jinv) / den;
+        return;
+      }
+    if (qa.size() >= update_limit()) // the pairs would outgrow their memory budget: restart
+      {                                // from K_0 (the dense path keeps its matrix instead)
+        qa.clear();
+        qb.clear();
+        broyden_update(s, y);
+        return;
+      }
+    Eigen::VectorXd b = K0f.solve(s); // J^T s, K_0 symmetric
+    for (std::size_t i = 0; i < qa.size(); ++i)
+      b += qb[i] * qa[i].dot(s);
+    qa.push_back((s - Jy) / den);
+    qb.push_back(std::move(b));
+  }
+
+  void QuasiStaticBox::reset_inverse()
+  {
+    if (sparse)
+      {
+        qa.clear();
+        qb.clear();
+      }
+    else
+      Jinv = K0inv;
   }
 
   Eigen::VectorXd QuasiStaticBox::internal_force(const Eigen::VectorXd &un)
@@ -234,6 +314,40 @@ namespace fracas::femdem
 
   bool QuasiStaticBox::increment(const double lambda)
   {
+    unsigned int it = 0;
+    const bool   ok = reach(lambda, 0, it);
+    iterations      = it; // every attempt of this increment, cut-back ones included
+    ++n_inc;
+    return ok;
+  }
+
+  bool QuasiStaticBox::reach(const double lambda, const unsigned int depth, unsigned int &it)
+  {
+    // Cutback (max_cutbacks > 0): an attempt that ends far from equilibrium (residual above
+    // cutback_factor x the tolerance; a stall on the DEM noise just above the tolerance is
+    // accepted as before) is discarded, and the load is applied in two halves from the committed
+    // state, each again cut if needed, at most max_cutbacks levels deep. Committing a state far
+    // from equilibrium instead feeds the DEM cells a strain path they cannot come back from.
+    const bool ok = solve(lambda);
+    it += iterations;
+    if (ok || depth >= max_cutbacks || last_residual <= cutback_factor * force_limit())
+      {
+        commit(lambda);
+        return ok;
+      }
+    ++n_cutbacks; // (the attempt's Broyden updates are kept: they still describe this state)
+    const double mid    = 0.5 * (lambda_c + lambda);
+    const bool   ok_mid = reach(mid, depth + 1, it);
+    return reach(lambda, depth + 1, it) && ok_mid;
+  }
+
+  double QuasiStaticBox::force_limit() const
+  {
+    return tol * sigma_ref * std::min({h[0] * h[1], h[1] * h[2], h[0] * h[2]});
+  }
+
+  bool QuasiStaticBox::solve(const double lambda)
+  {
     u = u_c;
     double du_prescribed = 0.;
     for (unsigned i = 0; i < n_dof; ++i)
@@ -273,17 +387,10 @@ namespace fracas::femdem
         if (it >= max_it)
           break;
         if (it > 0 && last_residual > 2. * r_prev.lpNorm<Eigen::Infinity>())
-          Jinv = K0inv; // diverging: start again from the elastic stiffness
+          reset_inverse(); // diverging: start again from the elastic stiffness
         else if (it > 0)
-          {
-            // good Broyden update of the inverse: s = du, y = r - r_prev
-            const Eigen::VectorXd y   = r - r_prev;
-            const Eigen::VectorXd Jy  = Jinv * y;
-            const double          den = du.dot(Jy);
-            if (std::abs(den) > 1e-300)
-              Jinv += (du - Jy) * (du.transpose() * Jinv) / den;
-          }
-        du                = -(Jinv * r);
+          broyden_update(du, r - r_prev); // s = du, y = r - r_prev
+        du                = -apply_inverse(r);
         const double step = du.lpNorm<Eigen::Infinity>();
         if (step > step_cap)
           du *= step_cap / step;
@@ -293,15 +400,19 @@ namespace fracas::femdem
         r_prev = r;
       }
     all_iterations += iterations;
-    // commit (also when not converged: reported by the caller)
+    F_trial = Fv;
+    return converged;
+  }
+
+  void QuasiStaticBox::commit(const double lambda)
+  {
+    // also when not converged: reported by the caller
     q_committed = q_trial;
     eps_c       = eps_trial;
     sig         = sig_trial;
     u_c         = u;
-    F           = Fv;
+    F           = F_trial;
     lambda_c    = lambda;
-    ++n_inc;
-    return converged;
   }
 
   dealii::SymmetricTensor<2, 3> QuasiStaticBox::average_stress() const
@@ -379,10 +490,23 @@ namespace fracas::femdem
     put<std::uint64_t>(o, n_el);
     put<std::uint64_t>(o, n_inc);
     put<std::uint64_t>(o, all_iterations);
+    put<std::uint64_t>(o, sparse ? 1 : 0); // the quasi-Newton matrix: dense, or update pairs
     put(o, lambda_c);
     put_vec(o, u_c.data(), u_c.size());
     put_vec(o, F.data(), F.size());
-    put_vec(o, Jinv.data(), Jinv.size());
+    if (sparse) // the update pairs a_0, b_0, a_1, b_1, ... (K_0 is refactorized on restore)
+      {
+        std::vector<double> pairs;
+        pairs.reserve(2 * qa.size() * unknowns.size());
+        for (std::size_t i = 0; i < qa.size(); ++i)
+          {
+            pairs.insert(pairs.end(), qa[i].data(), qa[i].data() + qa[i].size());
+            pairs.insert(pairs.end(), qb[i].data(), qb[i].data() + qb[i].size());
+          }
+        put_vec(o, pairs.data(), pairs.size());
+      }
+    else
+      put_vec(o, Jinv.data(), Jinv.size());
     const auto *rd = rve_driven(material);
     for (unsigned e = 0; e < n_el; ++e)
       {
@@ -404,19 +528,37 @@ namespace fracas::femdem
     if (!in)
       throw std::runtime_error("FEM x DEM checkpoint: cannot open " + file);
     std::uint64_t mg = 0, nd = 0, ne = 0, ni = 0, na = 0;
-    get(in, mg), get(in, nd), get(in, ne), get(in, ni), get(in, na);
+    std::uint64_t mode = 0;
+    get(in, mg), get(in, nd), get(in, ne), get(in, ni), get(in, na), get(in, mode);
     if (mg != magic || nd != n_dof || ne != n_el)
       throw std::runtime_error("FEM x DEM checkpoint: " + file + " does not belong to this mesh");
+    if (mode != (sparse ? 1u : 0u))
+      throw std::runtime_error("FEM x DEM checkpoint: " + file + " was written with the " +
+                               (mode ? "sparse" : "dense") + " quasi-Newton matrix, this problem uses the " +
+                               (sparse ? "sparse" : "dense") + " one (another dense limit?)");
     n_inc          = ni;
     all_iterations = na;
     get(in, lambda_c);
     auto uv = get_vec(in), Fv = get_vec(in), Jv = get_vec(in);
-    if (uv.size() != n_dof || Fv.size() != n_dof || Jv.size() != std::size_t(Jinv.size()))
+    const std::size_t nf = unknowns.size();
+    if (uv.size() != n_dof || Fv.size() != n_dof ||
+        (sparse ? (nf == 0 || Jv.size() % (2 * nf) != 0) : Jv.size() != std::size_t(Jinv.size())))
       throw std::runtime_error("FEM x DEM checkpoint: sizes differ (other boundary conditions?)");
-    u_c  = Eigen::Map<Eigen::VectorXd>(uv.data(), n_dof);
-    u    = u_c;
-    F    = Eigen::Map<Eigen::VectorXd>(Fv.data(), n_dof);
-    Jinv = Eigen::Map<Eigen::MatrixXd>(Jv.data(), Jinv.rows(), Jinv.cols());
+    u_c = Eigen::Map<Eigen::VectorXd>(uv.data(), n_dof);
+    u   = u_c;
+    F   = Eigen::Map<Eigen::VectorXd>(Fv.data(), n_dof);
+    if (sparse)
+      {
+        qa.clear();
+        qb.clear();
+        for (std::size_t off = 0; off < Jv.size(); off += 2 * nf)
+          {
+            qa.emplace_back(Eigen::Map<Eigen::VectorXd>(Jv.data() + off, nf));
+            qb.emplace_back(Eigen::Map<Eigen::VectorXd>(Jv.data() + off + nf, nf));
+          }
+      }
+    else
+      Jinv = Eigen::Map<Eigen::MatrixXd>(Jv.data(), Jinv.rows(), Jinv.cols());
     const auto *rd = rve_driven(material);
     for (unsigned e = 0; e < n_el; ++e)
       {

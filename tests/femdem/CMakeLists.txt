@@ -1,5 +1,6 @@
 fracas_add_unit_test(femdem_dem_rve dem_rve.cc LIBS fracas_femdem)
 fracas_add_unit_test(femdem_one_element one_element.cc LIBS fracas_femdem)
+fracas_add_unit_test(femdem_quasi_static_box quasi_static_box.cc LIBS fracas_femdem)
 # End to end: a missing packing file makes fracas-fem-dem exit with status 2 naming the parameter.
 add_test(NAME femdem_bad_packing_exit_2
   COMMAND sh -c "mkdir -p ${CMAKE_CURRENT_BINARY_DIR}/bad_out; out=$($<TARGET_FILE:fracas-fem-dem> ${CMAKE_SOURCE_DIR}/prm/fem_dem_bad_packing.prm ${CMAKE_CURRENT_BINARY_DIR}/bad_out 2>&1); rc=$?; echo \"$out\"; echo rc=$rc; test $rc -eq 2 && echo \"$out\" | grep -q 'Material model/Rve-driven/RVE 1/DEM/Packing file'")

@@ -11,7 +11,15 @@
 // committed states — reaches the same equilibrium with a few DEM relaxations per load increment,
 // which is what lets these examples run in minutes on one core. Small strain, undeformed geometry.
 //
-// Checkpoint: save() writes u, the quasi-Newton matrix, the increment counter and every point's
+// Linear algebra: the quasi-Newton inverse starts from K_0^-1 on the free dofs. Up to
+// dense_limit() free dofs (default 3000: every example up to 16 x 8 x 1 elements) K_0^-1 is a dense
+// inverse and each Broyden update a dense rank-one update, O(n^2) per iteration and O(n^3) once.
+// Above it, K_0 is a sparse LDL^T factorization and the updates are kept as pairs of vectors
+// (J_k = K_0^-1 + sum_i a_i b_i^T, the same good-Broyden matrices in product form), O(n k) per
+// iteration, restarted from K_0^-1 when k reaches update_limit(). A 64 x 32 x 1 mesh (about
+// 12 000 free dofs) spent about 100 s and 1.3 GB on the dense inverse alone.
+//
+// Checkpoint: save() writes u, the quasi-Newton matrix (or its update pairs), the increment counter and every point's
 // committed state (for `rve-driven`, its RVE state with the whole DEM cell) into one binary file;
 // restore() reads it into a freshly set-up problem, which then continues bit-identically.
 #include <deal.II/base/point.h>
@@ -20,7 +28,9 @@
 #include <fracas/material/interface.h>
 
 #include <Eigen/Dense>
+#include <Eigen/Sparse>
 
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -73,9 +83,34 @@ namespace fracas::femdem
     /** Force tolerance: |residual|_inf <= tol * sigma_ref * (face area of one element). */
     void set_tolerance(double tol, double sigma_ref, unsigned int max_iterations = 40);
 
+    /** Largest number of free dofs solved with the dense inverse (see the file comment); call
+        before set_boundary_conditions(). 0: always the sparse factorization. */
+    void         set_dense_limit(unsigned int n) { dense_limit_ = n; }
+    unsigned int dense_limit() const { return dense_limit_; }
+    /** Sparse path: at most this many update pairs are kept; when it is reached, the iteration
+        restarts from K_0^-1. Default 0: 2^24 / (free dofs), 256 MB of pairs (at least 50). */
+    void         set_update_limit(unsigned int n) { update_limit_ = n; }
+    unsigned int update_limit() const
+    {
+      return update_limit_ ? update_limit_ : std::max<unsigned>(50, (1u << 24) / std::max<std::size_t>(1, unknowns.size()));
+    }
+    /** Whether the current boundary conditions use the sparse factorization. */
+    bool uses_sparse_factorization() const { return sparse; }
+
     /** Solve for equilibrium at load factor lambda from the committed state, then commit.
-        Returns whether it converged (within max_iterations). */
+        Returns whether it converged (within max_iterations; with cutbacks, every sub-step). */
     bool increment(double lambda);
+
+    /** Cutback: an attempt whose final residual exceeds `factor` x the tolerance is discarded
+        and the increment applied in two halves, at most `max_depth` levels deep (0: never; the
+        default, which commits the attempt as it is). */
+    void set_cutbacks(unsigned int max_depth, double factor = 10.)
+    {
+      max_cutbacks  = max_depth;
+      cutback_factor = factor;
+    }
+    /** Cutbacks made since construction (not restored from a checkpoint). */
+    unsigned long n_cutbacks_made() const { return n_cutbacks; }
 
     // ---- results --------------------------------------------------------------------
     unsigned int n_points() const { return n_el; }
@@ -119,15 +154,29 @@ namespace fracas::femdem
     Eigen::VectorXd                      u, u_c, f_ext;
     Eigen::MatrixXd                      Jinv; // quasi-Newton inverse on the free dofs
     Eigen::MatrixXd                      K0inv; // its start, K_0^-1 (restored when the iteration diverges)
+    // sparse path: K_0 factorized, J = K_0^-1 + sum_i qa[i] qb[i]^T
+    bool                                 sparse       = false;
+    unsigned int                         dense_limit_ = 3000, update_limit_ = 0;
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> K0f;
+    std::vector<Eigen::VectorXd>         qa, qb;
     std::vector<std::vector<double>>     q_committed, q_trial;
     std::vector<dealii::SymmetricTensor<2, 3>> sig, eps_c, eps_trial, sig_trial;
     Eigen::VectorXd                      F; // f_int - f_ext at the last converged state
     double                               tol = 5e-3, sigma_ref = 1., lambda_c = 0., last_residual = 0.;
-    unsigned int                         max_it = 40, iterations = 0, n_inc = 0;
-    unsigned long                        all_iterations = 0;
+    unsigned int                         max_it = 40, iterations = 0, n_inc = 0, max_cutbacks = 0;
+    unsigned long                        all_iterations = 0, n_cutbacks = 0;
+    double                               cutback_factor = 10.;
+    Eigen::VectorXd                      F_trial; // f_int - f_ext at the last iterate
 
     bool            on_face(unsigned node, Face f) const;
     Eigen::VectorXd internal_force(const Eigen::VectorXd &u_now); // evaluates the points (trial)
     void            assemble_initial_jacobian();
+    bool            solve(double lambda);  // iterate from the committed state (no commit)
+    void            commit(double lambda); // the last iterate becomes the committed state
+    bool            reach(double lambda, unsigned int depth, unsigned int &iterations_so_far);
+    double          force_limit() const;   // the residual tolerance in N
+    Eigen::VectorXd apply_inverse(const Eigen::VectorXd &v) const; // J v
+    void            broyden_update(const Eigen::VectorXd &s, const Eigen::VectorXd &y);
+    void            reset_inverse(); // J = K_0^-1
   };
 } // namespace fracas::femdem
