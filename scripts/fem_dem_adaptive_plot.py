@@ -5,7 +5,9 @@ in OUT/modes (one OUT per case). response_rel_diff = max over increments of |p_m
 max |p_all_dem - p0| (response_rel_diff_final: the same at the final settlement only) (p0
 the initial footing stress, so the measure is relative to the load carried beyond the initial state).
 wall_s: the loading phase (the packing and the stiffness probes are excluded and reported separately).
-cost ratios: all DEM / this mode, in wall time and in DEM steps (adoptions included)."""
+cost ratios: all DEM / this mode, in wall time and in DEM steps (adoptions included).
+response_rel_diff(_final)_vs_tightest: the same against the all-DEM run of the case with the same mesh
+and the tightest equilibrium tolerance (the case's own reference when it is the tightest)."""
 import csv, json, sys
 import numpy as np
 import matplotlib
@@ -29,9 +31,14 @@ def load_case(out):
                           n=int(m["elements"]), wall=s["timers"]["wall_seconds"] - s["timers"]["preparation_seconds"],
                           prep=s["timers"]["preparation_seconds"], steps=m["dem_steps"], adoptions=m["dem_adoptions"],
                           adoption_steps=m.get("dem_adoption_steps", -1),
-                          qn=m["quasi_newton_iterations"], unconv=m["increments_not_converged"])
+                          qn=m["quasi_newton_iterations"], unconv=m["increments_not_converged"],
+                          cutbacks=m.get("increment_cutbacks", 0))
     prm = open(f"{out}/all_dem/run.prm").read()
-    cells = [l.split("=")[1].strip() for l in prm.splitlines() if l.strip().startswith("set Cells")][-1]
+    def last(key):  # the last value of 'set key' in the run's prm (the script appends overrides)
+        return [l.split("=")[1].strip() for l in prm.splitlines() if l.strip().startswith(f"set {key} ")][-1]
+    cells = last("Cells")
+    for d in data.values():
+        d["tol"], d["max_it"] = float(last("Residual tolerance")), int(last("Maximum iterations"))
     return "footing " + "x".join(c.strip() for c in cells.split(",")), data
 
 
@@ -39,9 +46,16 @@ fig, axes = plt.subplots(len(case_dirs), 3, figsize=(16, 4.4 * len(case_dirs)), 
 fh = open(f"{res}/adaptive_fidelity.csv", "w")
 fh.write("case,mode,dem_points_final,wall_s,response_rel_diff,threshold,probe_strain,dem_steps,adoptions,"
          "adoption_steps,quasi_newton_iterations,increments_not_converged,cost_ratio_wall,cost_ratio_dem_steps,"
-         "response_rel_diff_final\n")
-for out, ax in zip(case_dirs, axes):
-    case, data = load_case(out)
+         "response_rel_diff_final,residual_tolerance,max_iterations,increment_cutbacks,response_rel_diff_vs_tightest,"
+         "response_rel_diff_final_vs_tightest\n")
+cases = [load_case(out) for out in case_dirs]
+# the all-DEM run of the tightest equilibrium tolerance among the cases of the same mesh: a check of
+# each case's own all-DEM reference (the *_vs_tightest columns)
+tightest = {}
+for case, data in cases:
+    if case not in tightest or data["all_dem"]["tol"] < tightest[case]["tol"]:
+        tightest[case] = data["all_dem"]
+for (case, data), ax in zip(cases, axes):
     print(case)
     ref = data["all_dem"]
     p0 = -416e3
@@ -51,11 +65,15 @@ for out, ax in zip(case_dirs, axes):
             rel = np.max(np.abs(d["p"] - ref["p"])) / scale
             rel_end = abs(d["p"][-1] - ref["p"][-1]) / scale  # at the final settlement only
             d["rel"] = rel
+            tr = tightest[case]
+            tscale = np.max(np.abs(tr["p"] - p0))
+            rel_t, rel_t_end = np.max(np.abs(d["p"] - tr["p"])) / tscale, abs(d["p"][-1] - tr["p"][-1]) / tscale
             rw = ref["wall"] / d["wall"] if d["wall"] > 0 else float("inf")
             rs = ref["steps"] / d["steps"] if d["steps"] > 0 else float("inf")
             thr = "" if d["mode"] in ("all_dem", "all_elastic") else f"{d['thr']:g}"
             fh.write(f"{case},{name},{d['npts']},{d['wall']:.2f},{rel:.5f},{thr},{d['probe']:g},{d['steps']},"
-                     f"{d['adoptions']},{d['adoption_steps']},{d['qn']},{d['unconv']},{rw:.2f},{rs:.2f},{rel_end:.5f}\n")
+                     f"{d['adoptions']},{d['adoption_steps']},{d['qn']},{d['unconv']},{rw:.2f},{rs:.2f},{rel_end:.5f},"
+                     f"{d['tol']:g},{d['max_it']},{d['cutbacks']},{rel_t:.5f},{rel_t_end:.5f}\n")
             print(f"{name}: DEM points final {d['npts']}/{d['n']} (adoptions {d['adoptions']}, their steps "
                   f"{d['adoption_steps']}), loading wall "
                   f"{d['wall']:.1f} s (prep {d['prep']:.1f} s), DEM steps {d['steps']}, quasi-Newton iterations {d['qn']} "
@@ -76,10 +94,11 @@ for out, ax in zip(case_dirs, axes):
     ax[0].set_xlabel("footing settlement / height (%)"); ax[0].set_ylabel("mean footing pressure (kPa)")
     ax[1].set_xlabel("footing settlement / height (%)"); ax[1].set_ylabel("share of DEM points")
     ax[2].set_xlabel("cost ratio all DEM / adaptive (DEM steps)"); ax[2].set_ylabel("response rel diff (%)")
+    ax[2].set_xscale("log")
     ax[2].set_title("labels: switching threshold")
     for a in ax:
         a.grid(alpha=0.3); a.legend(fontsize=7)
-    ax[0].set_title(case)
+    ax[0].set_title(f"{case}, equilibrium {ref['tol']:g} p A, at most {ref['max_it']} iterations")
 fh.close()
 fig.tight_layout()
 fig.savefig(f"{res}/adaptive_fidelity.png", dpi=120)
