@@ -50,10 +50,6 @@ namespace fracas::femdem
                       "increments_not_converged). N > 0: if its residual is above 'Cutback residual factor' x "
                       "the tolerance, it is discarded and applied in two halves, at most N levels deep.");
     prm.declare_entry("Cutback residual factor", "10", Double(1), "See 'Maximum cutbacks'.");
-    prm.declare_entry("Stall iterations", "0", Integer(0),
-                      "With 'Maximum cutbacks' > 0: an attempt whose residual has not halved for this many "
-                      "iterations while above 'Cutback residual factor' x the tolerance is cut at once instead of "
-                      "running to 'Maximum iterations' (0: never).");
     prm.declare_entry("Coarse damping ratio", "0", Double(0, 1), "xi^c of eqs. 2.65-2.66 (reported only).");
     prm.declare_entry("Stop after increment", "0", Integer(0), "0: run to the end; else stop after it.");
     prm.declare_entry("Checkpoint file", "", dealii::Patterns::Anything(),
@@ -94,7 +90,6 @@ namespace fracas::femdem
     max_iterations   = prm.get_integer("Maximum iterations");
     max_cutbacks     = prm.get_integer("Maximum cutbacks");
     cutback_factor   = prm.get_double("Cutback residual factor");
-    stall_iterations = prm.get_integer("Stall iterations");
     coarse_damping   = prm.get_double("Coarse damping ratio");
     stop_after       = prm.get_integer("Stop after increment");
     checkpoint_file  = prm.get("Checkpoint file");
@@ -195,7 +190,7 @@ namespace fracas::femdem
       }
     box.set_boundary_conditions(d, p, ties);
     box.set_tolerance(tolerance, pressure, max_iterations);
-    box.set_cutbacks(max_cutbacks, cutback_factor, stall_iterations);
+    box.set_cutbacks(max_cutbacks, cutback_factor);
     if (!restart_file.empty())
       {
         try

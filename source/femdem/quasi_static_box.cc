@@ -5,7 +5,6 @@
 #include <fracas/rve/rve_driven.h>
 
 #include <cmath>
-#include <limits>
 #include <fstream>
 #include <stdexcept>
 
@@ -329,7 +328,7 @@ namespace fracas::femdem
     // accepted as before) is discarded, and the load is applied in two halves from the committed
     // state, each again cut if needed, at most max_cutbacks levels deep. Committing a state far
     // from equilibrium instead feeds the DEM cells a strain path they cannot come back from.
-    const bool ok = solve(lambda, depth < max_cutbacks);
+    const bool ok = solve(lambda);
     it += iterations;
     if (ok || depth >= max_cutbacks || last_residual <= cutback_factor * force_limit())
       {
@@ -347,7 +346,7 @@ namespace fracas::femdem
     return tol * sigma_ref * std::min({h[0] * h[1], h[1] * h[2], h[0] * h[2]});
   }
 
-  bool QuasiStaticBox::solve(const double lambda, const bool may_abort)
+  bool QuasiStaticBox::solve(const double lambda)
   {
     u = u_c;
     double du_prescribed = 0.;
@@ -369,10 +368,6 @@ namespace fracas::femdem
     Eigen::VectorXd Fv;
     bool            converged = false;
     iterations                = 0;
-    // stall (only when a cutback can follow): the residual has not halved for stall_window
-    // iterations and is still above cutback_factor x the tolerance; the attempt ends there
-    double   best    = std::numeric_limits<double>::infinity();
-    unsigned it_best = 0;
     for (unsigned it = 0;; ++it)
       {
         Fv = internal_force(u) - f_ext;
@@ -390,14 +385,6 @@ namespace fracas::femdem
             break;
           }
         if (it >= max_it)
-          break;
-        if (last_residual < 0.5 * best)
-          {
-            best    = last_residual;
-            it_best = it;
-          }
-        else if (may_abort && stall_window > 0 && it - it_best >= stall_window &&
-                 last_residual > cutback_factor * limit)
           break;
         if (it > 0 && last_residual > 2. * r_prev.lpNorm<Eigen::Infinity>())
           reset_inverse(); // diverging: start again from the elastic stiffness

@@ -151,17 +151,6 @@ BOOST_AUTO_TEST_CASE(cutbacks_bring_a_failed_increment_back_to_equilibrium)
   BOOST_TEST(cut.load_factor() == 8e-5);
   BOOST_TEST(cut.residual_norm() <= 2. * limit); // measured 0.97
   BOOST_TEST(cut.support_force(7) == ref.support_force(7), boost::test_tools::tolerance(1e-3));
-  // ending stalled attempts early (no halving in 3 iterations) gets there with fewer iterations
-  QB quick(m, L, N);
-  footing(quick);
-  quick.set_tolerance(1e-4, 100e3, 12);
-  quick.set_cutbacks(4, 2., 3);
-  quick.increment(8e-5);
-  BOOST_TEST_MESSAGE("with cutbacks and stall 3: " << quick.n_cutbacks_made() << " cutbacks, "
-                                                   << quick.last_iterations() << " iterations, residual "
-                                                   << quick.residual_norm() / limit);
-  BOOST_TEST(quick.residual_norm() <= 2. * limit);
-  BOOST_TEST(quick.last_iterations() < cut.last_iterations());
   // (the footing force hides much of the local imbalance: without cutbacks it is off by 0.18 %)
   BOOST_TEST(std::abs(cut.support_force(7) - ref.support_force(7)) < std::abs(plain.support_force(7) - ref.support_force(7)));
 }

@@ -26,7 +26,7 @@ namespace fracas::femdem
     unsigned int N[3] = {1, 1, 1};
     double       pressure = 416e3, strain_increment = 5e-4, final_strain = 0.1, footing_width = 0.5;
     double       hourglass = 0.05, tolerance = 5e-3, coarse_damping = 0., cutback_factor = 10.;
-    unsigned int max_iterations = 40, stop_after = 0, max_cutbacks = 0, stall_iterations = 0;
+    unsigned int max_iterations = 40, stop_after = 0, max_cutbacks = 0;
     std::string  checkpoint_file, restart_file;
     bool         flat_lateral_face = false; // biaxial: the pressure face kept plane and unsheared
     std::string  criterion = "none";

@@ -103,14 +103,11 @@ namespace fracas::femdem
 
     /** Cutback: an attempt whose final residual exceeds `factor` x the tolerance is discarded
         and the increment applied in two halves, at most `max_depth` levels deep (0: never; the
-        default, which commits the attempt as it is). stall_iterations > 0: an attempt that could
-        still be cut ends early once its residual has not halved for that many iterations while
-        above `factor` x the tolerance (0: it runs to max_iterations). */
-    void set_cutbacks(unsigned int max_depth, double factor = 10., unsigned int stall_iterations = 0)
+        default, which commits the attempt as it is). */
+    void set_cutbacks(unsigned int max_depth, double factor = 10.)
     {
-      max_cutbacks   = max_depth;
+      max_cutbacks  = max_depth;
       cutback_factor = factor;
-      stall_window   = stall_iterations;
     }
     /** Cutbacks made since construction (not restored from a checkpoint). */
     unsigned long n_cutbacks_made() const { return n_cutbacks; }
@@ -166,7 +163,7 @@ namespace fracas::femdem
     std::vector<dealii::SymmetricTensor<2, 3>> sig, eps_c, eps_trial, sig_trial;
     Eigen::VectorXd                      F; // f_int - f_ext at the last converged state
     double                               tol = 5e-3, sigma_ref = 1., lambda_c = 0., last_residual = 0.;
-    unsigned int                         max_it = 40, iterations = 0, n_inc = 0, max_cutbacks = 0, stall_window = 0;
+    unsigned int                         max_it = 40, iterations = 0, n_inc = 0, max_cutbacks = 0;
     unsigned long                        all_iterations = 0, n_cutbacks = 0;
     double                               cutback_factor = 10.;
     Eigen::VectorXd                      F_trial; // f_int - f_ext at the last iterate
@@ -174,7 +171,7 @@ namespace fracas::femdem
     bool            on_face(unsigned node, Face f) const;
     Eigen::VectorXd internal_force(const Eigen::VectorXd &u_now); // evaluates the points (trial)
     void            assemble_initial_jacobian();
-    bool            solve(double lambda, bool may_abort); // iterate from the committed state (no commit)
+    bool            solve(double lambda);  // iterate from the committed state (no commit)
     void            commit(double lambda); // the last iterate becomes the committed state
     bool            reach(double lambda, unsigned int depth, unsigned int &iterations_so_far);
     double          force_limit() const;   // the residual tolerance in N
