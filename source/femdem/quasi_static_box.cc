@@ -149,6 +149,13 @@ namespace fracas::femdem
     max_it    = m;
   }
 
+  namespace
+  {
+    const char *const singular_message =
+      "QuasiStaticBox: the elastic stiffness K_0 on the free dofs is singular (the displacement "
+      "conditions leave a rigid-body motion free)";
+  }
+
   void QuasiStaticBox::assemble_initial_jacobian()
   {
     // K_0 = sum_e V B^T C B + hourglass stiffness, restricted to the free dofs (a tied group's
@@ -190,9 +197,10 @@ namespace fracas::femdem
         Eigen::SparseMatrix<double> Kf(nf, nf);
         Kf.setFromTriplets(t.begin(), t.end());
         K0f.compute(Kf);
-        if (K0f.info() != Eigen::Success)
-          throw std::runtime_error("QuasiStaticBox: the elastic stiffness K_0 could not be factorized "
-                                   "(not enough displacement conditions to fix the rigid-body motions?)");
+        // a zero pivot is reported; a rigid-body mode left free shows as a pivot at rounding level
+        if (K0f.info() != Eigen::Success ||
+            !(K0f.vectorD().cwiseAbs().minCoeff() > 1e-13 * K0f.vectorD().cwiseAbs().maxCoeff()))
+          throw std::runtime_error(singular_message);
         Jinv.resize(0, 0);
         K0inv.resize(0, 0);
         return;
@@ -210,7 +218,15 @@ namespace fracas::femdem
         for (const unsigned a : unknowns[i])
           for (const unsigned b : unknowns[j])
             Kf(i, j) += K(a, b);
-    Jinv  = nf ? Eigen::MatrixXd(Kf.inverse()) : Eigen::MatrixXd();
+    if (nf)
+      {
+        const Eigen::PartialPivLU<Eigen::MatrixXd> lu(Kf);
+        if (!(lu.rcond() > 1e-13))
+          throw std::runtime_error(singular_message);
+        Jinv = lu.inverse();
+      }
+    else
+      Jinv = Eigen::MatrixXd();
     K0inv = Jinv;
   }
 

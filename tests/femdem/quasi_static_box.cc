@@ -190,3 +190,26 @@ BOOST_AUTO_TEST_CASE(sparse_path_restarts_bit_identically)
   footing(s);
   BOOST_CHECK_THROW(s.restore("qsbox_dense.ckpt"), std::runtime_error);
 }
+
+BOOST_AUTO_TEST_CASE(a_free_rigid_body_motion_is_refused_on_both_paths)
+{
+  // Only the bottom's vertical displacement fixed: the box can slide in x and z and rotate about y,
+  // so K_0 is singular. Both paths must say so instead of returning an inverse full of inf / NaN.
+  SofteningElastic m;
+  for (const unsigned limit : {3000u, 0u})
+    {
+      QB box(m, L, N);
+      box.set_dense_limit(limit);
+      try
+        {
+          box.set_boundary_conditions({{QB::y_min, 1}}, {{QB::y_max, 100e3}});
+          BOOST_FAIL("a singular K_0 was accepted (dense limit " << limit << ")");
+        }
+      catch (const std::runtime_error &e)
+        {
+          BOOST_TEST_MESSAGE(e.what());
+          BOOST_TEST(std::string(e.what()).find("rigid-body") != std::string::npos);
+        }
+    }
+}
+
