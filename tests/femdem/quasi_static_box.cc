@@ -194,7 +194,7 @@ BOOST_AUTO_TEST_CASE(sparse_path_restarts_bit_identically)
 BOOST_AUTO_TEST_CASE(a_free_rigid_body_motion_is_refused_on_both_paths)
 {
   // Only the bottom's vertical displacement fixed: the box can slide in x and z and rotate about y,
-  // so K_0 is singular. Both paths must say so instead of returning an inverse full of inf / NaN.
+  // so K_0 is singular. Both paths must say so instead of handing back an unchecked inverse.
   SofteningElastic m;
   for (const unsigned limit : {3000u, 0u})
     {
