@@ -36,9 +36,9 @@ def load_case(out):
     prm = open(f"{out}/all_dem/run.prm").read()
     def last(key):  # the last value of 'set key' in the run's prm (the script appends overrides)
         return [l.split("=")[1].strip() for l in prm.splitlines() if l.strip().startswith(f"set {key} ")][-1]
-    cells = last("Cells")
-    for d in data.values():
-        d["tol"], d["max_it"] = float(last("Residual tolerance")), int(last("Maximum iterations"))
+    cells, tol, max_it = last("Cells"), float(last("Residual tolerance")), int(last("Maximum iterations"))
+    for d in data.values():  # the same settings for every mode of a case
+        d["tol"], d["max_it"] = tol, max_it
     return "footing " + "x".join(c.strip() for c in cells.split(",")), data
 
 
