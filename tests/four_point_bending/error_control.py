@@ -24,26 +24,18 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from fracas_test import *  # noqa: E402,F401
 
-from fpb import B, PRM, hinged_plates as plates  # noqa: E402
+from fpb import FIXED_STEP, OPENING_ERROR_CONTROL, QS, B, hinged_plates as plates, run_load  # noqa: E402
 
-QS = "Time integrator/Quasi-static newton/"
-STEP = 0.000625  # of the 0.5 mm range: 0.3125 um
-BASE = plates(5e-4, ", spreader 0.505") + [
+BASE = plates(5e-4, ", spreader 0.505") + FIXED_STEP + [
     "Material model/Orthotropic damage/Regularization=staggered nonlocal", "Output/VTU frames=0",
-    QS + "Initial step=%g" % STEP, QS + "Maximum step=%g" % STEP, QS + "Minimum step=1e-7",
     QS + "Nonlocal iterations=100", QS + "Nonlocal tolerance=1e-6"]
-CONTROLLED = [QS + "Control=opening", QS + "Opening probes=opening_left, opening_right",
-              QS + "Opening end=1e-3", QS + "IMPL-EX error tolerance=0.05"]
 
 res = {}
-for name, extra in (("opening_error_control", CONTROLLED), ("displacement_control", [])):
-    rc, so, se, out = run(PRM, BASE + extra, out=os.path.join(SCRATCH, "fpb_" + name))
-    check(rc == 0, "%s runs (rc=%d) %s" % (name, rc, se[-300:]))
-    if rc:
+for name, extra in (("opening_error_control", OPENING_ERROR_CONTROL), ("displacement_control", [])):
+    r = run_load(name, BASE + extra, os.path.join(SCRATCH, "fpb_" + name))
+    if r is None:
         continue
-    s = summary(out)
-    h, c = history(out)
-    P = -np.asarray(c["reaction_load_y"]) * B
+    s, c, P = r
     u = np.asarray(c["load_factor"]) * 0.5  # plate (pivot) displacement, mm
     D = np.asarray(c["dissipated"]) * B
     dD = np.diff(D)

@@ -20,26 +20,18 @@ import numpy as np
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from fracas_test import *  # noqa: E402,F401
 
-from fpb import B, PRM, hinged_plates as plates  # noqa: E402
+from fpb import FIXED_STEP, OPENING_ERROR_CONTROL, PRM, hinged_plates as plates, run_load  # noqa: E402
 
-QS = "Time integrator/Quasi-static newton/"
 SC = "Scene/Four point bending/"
-STEP = 0.000625  # of the 0.5 mm range: 0.3125 um
-BASE = plates(5e-4, ", spreader 0.505") + [
-    "Material model/Orthotropic damage/Regularization=rescaling", "Output/VTU frames=0",
-    QS + "Initial step=%g" % STEP, QS + "Maximum step=%g" % STEP, QS + "Minimum step=1e-7",
-    QS + "Control=opening", QS + "Opening probes=opening_left, opening_right",
-    QS + "Opening end=1e-3", QS + "IMPL-EX error tolerance=0.05"]
+BASE = plates(5e-4, ", spreader 0.505") + FIXED_STEP + OPENING_ERROR_CONTROL + [
+    "Material model/Orthotropic damage/Regularization=rescaling", "Output/VTU frames=0"]
 
 res = {}
 for name, extra in (("bump", [SC + "Imperfection depth fraction=0.01"]), ("uniform", [])):
-    rc, so, se, out = run(PRM, BASE + extra, out=os.path.join(SCRATCH, "fpb_imperfection_" + name))
-    check(rc == 0, "%s runs (rc=%d) %s" % (name, rc, se[-300:]))
-    if rc:
+    r = run_load(name, BASE + extra, os.path.join(SCRATCH, "fpb_imperfection_" + name))
+    if r is None:
         continue
-    s = summary(out)
-    h, c = history(out)
-    P = -np.asarray(c["reaction_load_y"]) * B
+    s, c, P = r
     res[name] = dict(x=s["metrics"]["max_damage_x"], P1=P[1], peak=P.max(),
                      reached=float(np.asarray(c["load_factor"])[-1] * 0.5))
     print("%s: most damaged cell at x = %.2f mm, peak %.2f N, first-step load %.4f N, reached %.4f mm"
