@@ -96,12 +96,14 @@ namespace fracas
                       "3D: a direction in the plane of material axes 1 and 2; axis 2 is its part "
                       "orthogonal to axis 1, axis 3 = axis 1 x axis 2.");
     prm.declare_entry("Effective strain", "weighted components",
-                      Selection("weighted components|principal strains"),
+                      Selection("weighted components|principal strains|principal stresses"),
                       "'weighted components': kappa'_ij = D'_ij eps'_ij in the MCS (seed eq. 4.17) "
                       "with the tension or compression weight by the sign of eps'_ii. 'principal "
                       "strains': kappa' = sum_a d_a lambda_a n_a n_a over the principal strains "
                       "(in-plane ones in 2D), d_a the axis-1 tension weight for lambda_a >= 0 and "
-                      "the axis-1 compression weight otherwise.");
+                      "the axis-1 compression weight otherwise. 'principal stresses' (not in the seed): "
+                      "the same sum over the principal values of the undamaged stress L' eps' "
+                      "divided by E'_1 (a Rankine-type drive; in 2D the in-plane ones).");
     prm.declare_entry("Tension weights", "1, 1, 1", List(Double(0., 1e3), 3, 3),
                       "D'_11, D'_22, D'_33 for positive normal strain (dimensionless).");
     prm.declare_entry("Compression weights", "1, 1, 1", List(Double(0., 1e3), 3, 3),
@@ -239,9 +241,14 @@ namespace fracas
         p.axes.col(2) = a1.cross(a2);
       }
 
-    p.effective_strain = prm.get("Effective strain") == "principal strains" ?
-                           damage::EffectiveStrainMode::principal_strains :
-                           damage::EffectiveStrainMode::weighted_components;
+    {
+      const std::string mode = prm.get("Effective strain");
+      p.effective_strain     = mode == "principal strains" ?
+                                 damage::EffectiveStrainMode::principal_strains :
+                               mode == "principal stresses" ?
+                                 damage::EffectiveStrainMode::principal_stresses :
+                                 damage::EffectiveStrainMode::weighted_components;
+    }
     p.tension_weights     = read3(prm, "Tension weights");
     p.compression_weights = read3(prm, "Compression weights");
     p.shear_weights       = read3(prm, "Shear weights");

@@ -170,7 +170,25 @@ namespace fracas
         {
           Eigen::Matrix3d Q;
           Eigen::Vector3d l;
-          principal(e, Q, l);
+          if (prm.effective_strain == EffectiveStrainMode::principal_stresses)
+            {
+              // Effective (undamaged) stress in the MCS, scaled by 1 / E'_1 to a strain measure.
+              Eigen::Matrix3d e_full = e;
+              if (plane == PlaneMode::plane_stress)
+                {
+                  // eps'_33 from sigma'_33 = 0 (the in-plane material axes do not couple the
+                  // out-of-plane normal stress to the shear strains in the MCS).
+                  const Vector6 v = to_mandel(e);
+                  e_full(2, 2)    = -(L_mcs(2, 0) * v[0] + L_mcs(2, 1) * v[1] +
+                                   L_mcs(2, 5) * v[5]) / L_mcs(2, 2);
+                }
+              Eigen::Matrix3d sig = from_mandel(L_mcs * to_mandel(e_full)) / prm.young[0];
+              if (plane != PlaneMode::three_d)
+                sig(2, 2) = 0.; // only the in-plane principal values drive the damage in 2D
+              principal(sig, Q, l);
+            }
+          else
+            principal(e, Q, l);
           for (int a = 0; a < 3; ++a)
             {
               const double d = l[a] >= 0. ? prm.tension_weights[0] : prm.compression_weights[0];

@@ -516,6 +516,84 @@ BOOST_AUTO_TEST_CASE(principal_strain_option)
   BOOST_TEST(shear.s(Model::radius + 1) > 2e-4);
 }
 
+// The principal-stress (Rankine-type) effective strain (not in the seed): with isotropic damage
+// and no compression damage, w = G(max over the history of the largest positive in-plane principal
+// value of L eps / E). Checked in plane strain (sigma_33 does not enter), in plane stress (uniaxial
+// stress gives kappa = eps_11, as the principal-strain option does) and against the principal-
+// strain option in pure shear, where the two differ by the factor 1 + nu.
+BOOST_AUTO_TEST_CASE(principal_stress_option)
+{
+  const double      E = 190e9, nu = 0.3, k0 = 4.44e-3, k1 = 1.75e-2;
+  const std::string iso = "set Young's moduli = 190e9, 190e9, 190e9\nset Poisson's ratios = 0.3, 0.3, 0.3\n"
+                          "set Shear moduli = 73.076923076923e9, 73.076923076923e9, 73.076923076923e9\n"
+                          "set Onset effective strains = 4.44e-3, 4.44e-3, 4.44e-3\n"
+                          "set Failure effective strains = 1.75e-2, 1.75e-2, 1.75e-2\n"
+                          "set Isotropic damage = true\nset Compression weights = 0, 0, 0\n";
+  const damage::BilinearDamageLaw law;
+  const double lambda = E * nu / ((1. + nu) * (1. - 2. * nu)), mu = E / (2. * (1. + nu));
+  auto in_plane_max = [](double a, double b, double c) {
+    return 0.5 * (a + b) + std::sqrt(0.25 * (a - b) * (a - b) + c * c);
+  };
+
+  // Plane strain, a non-proportional path: w from the in-plane principal stress only.
+  {
+    auto     m = make<2>(iso + "set Effective strain = principal stresses\n");
+    Point<2> p(*m);
+    double   kmax = k0;
+    for (int k = 1; k <= 60; ++k)
+      {
+        const double          t = k / 60.;
+        SymmetricTensor<2, 2> e;
+        e[0][0] = 9e-3 * std::sin(2.5 * t);
+        e[1][1] = -3e-3 * t + 4e-3 * t * t;
+        e[0][1] = 5e-3 * std::sin(4. * t);
+        p.step(e);
+        const double tr  = e[0][0] + e[1][1];
+        const double s11 = lambda * tr + 2. * mu * e[0][0], s22 = lambda * tr + 2. * mu * e[1][1];
+        kmax = std::max(kmax, std::max(0., in_plane_max(s11, s22, 2. * mu * e[0][1])) / E);
+        BOOST_TEST(std::abs(p.s(Model::damage_variable) - law.damage(kmax, k0, k1)) < 1e-12);
+      }
+    BOOST_TEST(p.s(Model::damage_variable) > 0.2); // the path did damage the point
+  }
+
+  // Pure shear, plane strain: principal stresses +-2 mu g, kappa = g / (1 + nu) against g for
+  // the principal-strain option.
+  {
+    auto     ms = make<2>(iso + "set Effective strain = principal stresses\n");
+    auto     me = make<2>(iso + "set Effective strain = principal strains\n");
+    Point<2> ps(*ms), pe(*me);
+    for (int k = 1; k <= 40; ++k)
+      {
+        const double          g = 1.5e-2 * k / 40.;
+        SymmetricTensor<2, 2> e;
+        e[0][1] = g;
+        ps.step(e);
+        pe.step(e);
+        BOOST_TEST(std::abs(ps.s(Model::damage_variable) - law.damage(std::max(k0, g / (1. + nu)), k0, k1)) < 1e-12);
+        BOOST_TEST(std::abs(pe.s(Model::damage_variable) - law.damage(std::max(k0, g), k0, k1)) < 1e-12);
+      }
+  }
+
+  // Plane stress, uniaxial stress along x: kappa = eps_11 for both options.
+  {
+    auto     ms = make<2>(iso + "set Effective strain = principal stresses\n", PlaneCondition::plane_stress);
+    auto     me = make<2>(iso + "set Effective strain = principal strains\n", PlaneCondition::plane_stress);
+    Point<2> ps(*ms), pe(*me);
+    for (int k = 1; k <= 30; ++k)
+      {
+        const double          a = 1.2e-2 * k / 30.;
+        SymmetricTensor<2, 2> e;
+        e[0][0] = a;
+        e[1][1] = -nu * a;
+        const double sx = ps.step(e).stress[0][0][0];
+        pe.step(e);
+        BOOST_TEST(std::abs(ps.s(Model::damage_variable) - law.damage(std::max(k0, a), k0, k1)) < 1e-12);
+        BOOST_TEST(std::abs(ps.s(Model::damage_variable) - pe.s(Model::damage_variable)) < 1e-12);
+        BOOST_TEST(std::abs(sx - (1. - law.damage(std::max(k0, a), k0, k1)) * E * a) <= 1e-9 * E * a);
+      }
+  }
+}
+
 namespace
 {
   /** Ramp uniaxial strain along axis 1 (plane strain) to past failure; returns h_e * dissipated

@@ -57,7 +57,14 @@ namespace fracas
       weighted_components,
       /** kappa' = sum_a d(lambda_a) lambda_a n_a (x) n_a over the principal strains of eps' (in 2D
           the in-plane ones), d = tension weight D'_11 for lambda >= 0, else compression D'_11. */
-      principal_strains
+      principal_strains,
+      /** Rankine-type drive (not in the seed; issue 4, session 14): kappa' = sum_a d(s_a) (s_a / E'_1)
+          n_a (x) n_a over the principal values s_a of the undamaged (effective) stress L' eps'
+          (in 2D the in-plane ones; plane stress with sigma'_33 = 0), d as for principal_strains.
+          In uniaxial stress it equals principal_strains; in a mode-II crack-tip field it peaks
+          near the maximum-hoop-stress direction (70 deg) where the principal strain peaks at
+          15 deg. */
+      principal_stresses
     };
 
     enum class PlaneMode
