@@ -9,7 +9,8 @@
 // postprocess() writes the final crack path and the tip history as CSV files and puts the crack
 // angles, initiation time and peak speed into summary.json. The crack is the set of eroded
 // cells connected (within "Connection distance" cell sizes) to a cell next to the notch tip;
-// its path is the polyline of the mean cell centres in bins of distance from the tip.
+// its main branch is the set of crack cells near the geodesically longest way through the crack
+// from the tip, and the path is the polyline of the main-branch cell centres binned along it.
 #include <deal.II/base/mpi.h>
 #include <deal.II/base/utilities.h>
 
@@ -83,17 +84,106 @@ namespace fracas
       if (queue.empty())
         return r;
       r.cells = queue.size();
-      // Polyline: mean centres in bins of distance from the tip, bin width = the mean size.
-      double hmean = 0;
-      for (const unsigned int i : queue)
-        hmean += failed[i].h / queue.size();
-      std::map<long, std::array<double, 3>> bins; // sum x, sum y, count
-      for (const unsigned int i : queue)
+
+      // Main branch. Geodesic distances through the crack (Dijkstra over the same neighbour
+      // relation as the flood fill, from the tip); the main crack is the shortest way from the tip
+      // to the geodesically farthest cell (the spine), widened to the cells within 'reach' of it.
+      // An unbranched crack is all main branch; a branch that leaves the main crack (both sides of
+      // a mode-II tip, or a crack from a reflected wave joining it) no longer enters the path, the
+      // fit and the length.
+      const std::size_t   nc = queue.size();
+      std::vector<double> g(nc, std::numeric_limits<double>::infinity());
+      std::vector<long>   pred(nc, -1);
+      std::map<unsigned int, std::size_t> local; // failed index -> crack index
+      for (std::size_t k = 0; k < nc; ++k)
+        local[queue[k]] = k;
+      using Item = std::pair<double, std::size_t>;
+      std::vector<Item> heap;
+      for (std::size_t k = 0; k < nc; ++k)
         {
-          const double d = std::hypot(failed[i].x - tip.x, failed[i].y - tip.y);
-          auto        &b = bins[static_cast<long>(std::floor(d / hmean))];
-          b[0] += failed[i].x;
-          b[1] += failed[i].y;
+          const auto &c = failed[queue[k]];
+          if (std::hypot(c.x - tip.x, c.y - tip.y) <= connection * c.h)
+            {
+              g[k] = std::hypot(c.x - tip.x, c.y - tip.y);
+              heap.push_back({g[k], k});
+            }
+        }
+      const auto later = [](const Item &a, const Item &b) { return a.first > b.first; };
+      std::make_heap(heap.begin(), heap.end(), later);
+      while (!heap.empty())
+        {
+          std::pop_heap(heap.begin(), heap.end(), later);
+          const auto [gk, k] = heap.back();
+          heap.pop_back();
+          if (gk > g[k])
+            continue;
+          const auto &c  = failed[queue[k]];
+          const auto  kk = key(c.x, c.y);
+          for (long di = -1; di <= 1; ++di)
+            for (long dj = -1; dj <= 1; ++dj)
+              {
+                const auto it = grid.find({kk.first + di, kk.second + dj});
+                if (it == grid.end())
+                  continue;
+                for (const unsigned int j : it->second)
+                  {
+                    const auto lj = local.find(j);
+                    if (lj == local.end())
+                      continue;
+                    const double d = std::hypot(failed[j].x - c.x, failed[j].y - c.y);
+                    if (d > connection * std::max(c.h, failed[j].h) || gk + d >= g[lj->second])
+                      continue;
+                    g[lj->second]    = gk + d;
+                    pred[lj->second] = static_cast<long>(k);
+                    heap.push_back({gk + d, lj->second});
+                    std::push_heap(heap.begin(), heap.end(), later);
+                  }
+              }
+        }
+      std::size_t far = 0;
+      for (std::size_t k = 1; k < nc; ++k)
+        if (g[k] > g[far])
+          far = k;
+      std::vector<std::size_t> spine; // tip side first
+      for (long k = static_cast<long>(far); k >= 0; k = pred[k])
+        spine.push_back(static_cast<std::size_t>(k));
+      std::reverse(spine.begin(), spine.end());
+      // Every crack cell: its nearest spine cell; main branch if within 'reach' of the spine.
+      std::vector<unsigned int> main_cells;
+      std::vector<double>       position; // geodesic distance of the nearest spine cell
+      for (std::size_t k = 0; k < nc; ++k)
+        {
+          const auto &c    = failed[queue[k]];
+          double      best = std::numeric_limits<double>::infinity();
+          std::size_t at   = 0;
+          for (const std::size_t q : spine)
+            {
+              const double d = std::hypot(failed[queue[q]].x - c.x, failed[queue[q]].y - c.y);
+              if (d < best)
+                {
+                  best = d;
+                  at   = q;
+                }
+            }
+          if (best <= reach)
+            {
+              main_cells.push_back(queue[k]);
+              position.push_back(g[at]);
+            }
+        }
+      r.main_cells = main_cells.size();
+
+      // Polyline: mean centres of the main-branch cells in bins of position along the spine, bin
+      // width = the mean size.
+      double hmean = 0;
+      for (const unsigned int i : main_cells)
+        hmean += failed[i].h / main_cells.size();
+      std::map<long, std::array<double, 3>> bins; // sum x, sum y, count
+      for (std::size_t m = 0; m < main_cells.size(); ++m)
+        {
+          auto &b = bins[static_cast<long>(std::floor(position[m] / hmean))];
+          b[0] += failed[main_cells[m]].x;
+          b[1] += failed[main_cells[m]].y;
           b[2] += 1;
         }
       r.path.push_back(tip);
@@ -102,10 +192,10 @@ namespace fracas
       for (std::size_t i = 1; i < r.path.size(); ++i)
         r.length += std::hypot(r.path[i].x - r.path[i - 1].x, r.path[i].y - r.path[i - 1].y);
       r.end = r.path.back();
-      // Initial angle: total-least-squares line through the crack cells within fit_radius of
+      // Initial angle: total-least-squares line through the main-branch cells within fit_radius of
       // the tip, oriented away from the tip.
       double       sx = 0, sy = 0, n = 0;
-      for (const unsigned int i : queue)
+      for (const unsigned int i : main_cells)
         if (std::hypot(failed[i].x - tip.x, failed[i].y - tip.y) <= fit_radius)
           {
             sx += failed[i].x;
@@ -116,7 +206,7 @@ namespace fracas
         {
           const double mx = sx / n, my = sy / n;
           double       cxx = 0, cxy = 0, cyy = 0;
-          for (const unsigned int i : queue)
+          for (const unsigned int i : main_cells)
             if (std::hypot(failed[i].x - tip.x, failed[i].y - tip.y) <= fit_radius)
               {
                 const double dx = failed[i].x - mx, dy = failed[i].y - my;
@@ -368,6 +458,7 @@ namespace fracas
       metrics.set("notch_tip_x", notch_x);
       metrics.set("notch_y", notch_y);
       metrics.set("crack_cells", static_cast<unsigned long>(crack.cells));
+      metrics.set("crack_main_branch_cells", static_cast<unsigned long>(crack.main_cells));
       metrics.set("eroded_cells", static_cast<unsigned long>(failed.size()));
       metrics.set("crack_angle_initial_deg", crack.fit_cells >= 2 ? crack.angle_initial_deg : -1.);
       metrics.set("crack_angle_fit_cells", crack.fit_cells);

@@ -184,6 +184,21 @@ BOOST_AUTO_TEST_CASE(crack_measurement_on_synthetic_cells)
   const auto ck = measure_crack(kinked, {0.05, 0.025}, 2.5, 0.015);
   BOOST_TEST(std::abs(ck.angle_initial_deg - 60.) < 2.);
   BOOST_TEST(ck.angle_chord_deg > 75.);
+  // A branched crack: the 70-degree line above plus a 30 mm branch at -60 degrees leaving it
+  // 4 mm from the tip (as a mode-II tip's second, compressive-side branch would). The main
+  // branch is the longer line; the branch enters neither the angles nor the length.
+  std::vector<FailedCell> branched(cells.begin(), cells.begin() + 60);
+  const Point2            fork{0.05 + 4.5 * h * std::cos(a), 0.025 + 4.5 * h * std::sin(a)};
+  for (int k = 1; k <= 30; ++k)
+    branched.push_back({fork.x + k * h * std::cos(-M_PI / 3.), fork.y + k * h * std::sin(-M_PI / 3.), h});
+  const auto cb = measure_crack(branched, {0.05, 0.025}, 2.5, 0.02);
+  BOOST_TEST(cb.cells == 90U);
+  BOOST_TEST(cb.main_cells < 66U);
+  BOOST_TEST(cb.main_cells >= 60U);
+  BOOST_TEST(std::abs(cb.angle_initial_deg - 70.) < 3.);
+  BOOST_TEST(std::abs(cb.angle_chord_deg - 70.) < 1.);
+  BOOST_TEST(std::abs(cb.length - 59.5 * h) < 2.5 * h);
+  BOOST_TEST(c.main_cells == c.cells); // an unbranched crack is all main branch
   // Nothing near the tip: no crack.
   BOOST_TEST(measure_crack({{0.002, 0.002, h}}, {0.05, 0.025}, 2.5, 0.02).cells == 0U);
 

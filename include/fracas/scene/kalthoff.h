@@ -26,6 +26,7 @@ namespace fracas
       double              angle_chord_deg   = 0; // tip to end, from +x
       unsigned int        fit_cells         = 0;
       std::size_t         cells             = 0; // cells connected to the tip
+      std::size_t         main_cells        = 0; // of those, the cells of the main branch
     };
     struct TipSample
     {
@@ -34,8 +35,11 @@ namespace fracas
     };
 
     /** Cells within connection * h of the tip seed a flood fill that joins cells closer than
-        connection * max(h_i, h_j). The path bins the crack cells by distance from the tip (bin
-        width: the mean cell size). */
+        connection * max(h_i, h_j). The main branch: the cells within connection * h_max of the
+        spine, the shortest way through the crack (same neighbour relation, Euclidean steps) from
+        the tip to the cell farthest from it along the crack. The path bins the main-branch cells
+        by the position of their nearest spine cell along the spine (bin width: the mean cell
+        size); the line fit and the chord use the main branch only. */
     CrackPath measure_crack(const std::vector<FailedCell> &failed, const Point2 &tip,
                             double connection, double fit_radius);
     /** Largest (length(t_j) - length(t_i)) / (t_j - t_i) over pairs at least window apart. */
