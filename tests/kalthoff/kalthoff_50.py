@@ -1,8 +1,9 @@
-"""Kalthoff replay regression on the 25 x 25 mesh (prm/kalthoff.prm, 90 us, rescaling): the
-crack angles, the initiation time, the dissipated energy and the eroded-cell count are compared
-with the committed values of tests/kalthoff/reference_25.json, each with its stated tolerance
+"""Kalthoff replay regression on the 50 x 50 mesh (prm/kalthoff.prm, 90 us, rescaling; about a
+second): the crack angles, the initiation time, the dissipated energy and the eroded-cell count
+are compared with the committed values of tests/kalthoff/reference_50.json, each with its stated tolerance
 (absolute for angles and times, relative for energy and counts). Also: the crack leaves from
-the notch tip upwards, the energy balance closes, and
+the notch tip upwards within the issue's 70 +- 5 deg, below the Rayleigh speed, the energy
+balance closes, and
 history.csv carries the eroded_cells column that agrees with summary.json."""
 import json
 import os
@@ -12,11 +13,11 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from fracas_test import *  # noqa: E402,F401
 
 here = os.path.dirname(os.path.abspath(__file__))
-with open(os.path.join(here, "reference_25.json")) as f:
+with open(os.path.join(here, "reference_50.json")) as f:
     ref = json.load(f)
 
 rc, so, se, out = run(prm_path("prm", "kalthoff.prm"),
-                      sets=["Scene/Kalthoff/Cells=25", "Output/VTU frames=0",
+                      sets=["Scene/Kalthoff/Cells=50", "Output/VTU frames=0",
                             "Material model/Orthotropic damage/Regularization=rescaling"])
 check(rc == 0, "kalthoff 25x25 runs (rc=%d) %s" % (rc, se[-400:]))
 s = summary(out)
@@ -31,9 +32,11 @@ for key, spec in ref["values"].items():
         check(ok, "%s = %.6g vs reference %.6g (rel tol %.3g)" % (key, got, want, spec["rel"]))
 check(m["crack_cells"] > 0, "a crack grows from the notch tip (%d cells)" % m["crack_cells"])
 check(m["crack_end_y"] > m["notch_y"], "the crack runs upwards (ends at y = %.4f m)" % m["crack_end_y"])
-# Not asserted below c_R: on 25 x 25 whole columns of 4 mm cells erode at once and the measured
-# peak speed is several c_R (a finding reported in results/kalthoff.md, not a pass condition).
-check(m["peak_crack_speed_over_cR"] > 0, "peak crack speed measured (%.3f c_R)" % m["peak_crack_speed_over_cR"])
+check(65 <= m["crack_angle_initial_deg"] <= 75,
+      "initial angle %.1f deg within 70 +- 5 (issue 4)" % m["crack_angle_initial_deg"])
+check(m["crack_main_branch_cells"] == m["crack_cells"],
+      "unbranched crack (%d of %d cells on the main branch)" % (m["crack_main_branch_cells"], m["crack_cells"]))
+check(0 < m["peak_crack_speed_over_cR"] < 1, "peak crack speed %.3f c_R below c_R" % m["peak_crack_speed_over_cR"])
 # Near-tip angle and smoothed speed are reported; pairs 10 us apart are a subset of pairs 3 us
 # apart, so the smoothed peak can never exceed the 3 us one.
 check(-1 <= m["crack_angle_near_deg"] <= 180, "near-tip angle reported (%.1f deg)" % m["crack_angle_near_deg"])
