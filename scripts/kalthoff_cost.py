@@ -73,6 +73,13 @@ commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=
 cmdline = "/usr/bin/python3 scripts/kalthoff_cost.py --cells %d --end %g --repeat %d" % (args.cells, args.end, args.repeat)
 if args.baseline_fracas:
     cmdline += " --baseline-fracas %s --baseline-label \"%s\"" % (args.baseline_fracas, args.baseline_label)
+# Keep the hand-written part of an existing file (from the first '## ... (hand-written)' heading).
+handwritten = ""
+if os.path.exists(args.md):
+    old = open(args.md).read()
+    at = [i for i, line in enumerate(old.splitlines(True)) if line.startswith("## ") and "hand-written" in line]
+    if at:
+        handwritten = "".join(old.splitlines(True)[at[0]:])
 with open(args.md, "w") as f:
     f.write("# Kalthoff: cost of staggered nonlocal against rescaling, side by side\n\n")
     f.write("Produced by `%s` at commit `%s`: prm/kalthoff.prm on %dx%d cells to %g s, the variants run "
@@ -88,5 +95,7 @@ with open(args.md, "w") as f:
     f.write("; ".join("%s: whole run %.2f, per step %.2f" % (l, med[l] / med["rescaling"], step[l] / step["rescaling"])
                       for l in labels[1:]))
     f.write(" (target for staggered nonlocal: <= 1.5).\n")
+    if handwritten:
+        f.write("\n" + handwritten)
 for l in labels[1:]:
     print("%s / rescaling: whole run %.3f, per step %.3f" % (l, med[l] / med["rescaling"], step[l] / step["rescaling"]))

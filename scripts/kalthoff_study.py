@@ -111,7 +111,8 @@ for mesh, method, sets in runs:
         crack_angle_near_deg=m.get("crack_angle_near_deg", float("nan")),
         peak_speed_smoothed_over_cR=m.get("peak_crack_speed_smoothed_over_cR", float("nan")),
         dissipated_J_per_m=m["dissipated_energy"], eroded_cells=m["eroded_cells"],
-        crack_cells=m["crack_cells"], crack_exited=m["crack_exited"],
+        crack_cells=m["crack_cells"], crack_main_branch_cells=m.get("crack_main_branch_cells", ""),
+        crack_exited=m["crack_exited"],
         notch_y_mm=m["notch_y"] * 1e3, notch_tip_x_mm=m["notch_tip_x"] * 1e3,
         energy_error_max=s["energy_balance_error_max"], status="ok", path=path))
     r = rows[-1]
@@ -126,7 +127,7 @@ if args.only_run:
 cols = ["mesh", "method", "crack_angle_initial_deg", "crack_angle_chord_deg", "initiation_time_us",
         "peak_speed_over_cR", "cells", "steps", "wall_s", "crack_angle_near_deg",
         "peak_speed_smoothed_over_cR", "dissipated_J_per_m", "eroded_cells", "crack_cells",
-        "crack_exited", "notch_y_mm", "notch_tip_x_mm", "energy_error_max", "status"]
+        "crack_main_branch_cells", "crack_exited", "notch_y_mm", "notch_tip_x_mm", "energy_error_max", "status"]
 os.makedirs(os.path.join(ROOT, "results"), exist_ok=True)
 with open(os.path.join(ROOT, "results", args.name + ".csv"), "w", newline="") as f:
     w = csv.writer(f)
@@ -198,6 +199,22 @@ commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=
                         cwd=ROOT).stdout.strip()
 dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], capture_output=True,
                        text=True, cwd=ROOT).stdout.strip()
+# The damage drive as the runs read it (their parameters.prm).
+drive = "damage drive unknown"
+for mesh, method, sets in runs:
+    prm_out = os.path.join(args.out, "%s_%s" % (method.replace(" ", "_"), mesh.replace(" ", "_")),
+                           "parameters.prm")
+    if os.path.exists(prm_out):
+        got = {}
+        for line in open(prm_out):
+            t = line.strip()
+            for key in ("Effective strain", "Isotropic damage"):
+                if t.startswith("set " + key + " "):
+                    got[key] = t.split("=", 1)[1].strip()
+        drive = "damage from the in-plane %s (%s damage)" % (
+            got.get("Effective strain", "?"),
+            "isotropic" if got.get("Isotropic damage") == "true" else "orthotropic")
+        break
 md = os.path.join(ROOT, "results", args.name + ".md")
 findings = ""
 if os.path.exists(md):
@@ -214,12 +231,13 @@ with open(md, "w") as f:
             "development machine (wall times are indicative only: other jobs were running).\n\n"
             % (args.meshes, args.methods, args.none_meshes, args.unstructured, args.ranks, extra,
                commit, " (with uncommitted changes)" if dirty else ""))
-    f.write("Half model, plane strain, v0 = 16.5 m/s, ramp 0.1 us, 90 us; damage from the in-plane "
-            "principal strains (tension only), bilinear law, erosion at 95 % of the failure strain; "
-            "the material data of prm/kalthoff.prm. Angles from the notch axis (+x): *near* = "
-            "total-least-squares line through the crack cells within 10 mm of the tip, *initial* = "
-            "the same within 20 mm, *chord* = tip to the end of the path. The crack is the set of "
-            "eroded cells connected to the notch tip. Initiation time = first crack-tip sample "
+    f.write("Half model, plane strain, v0 = 16.5 m/s, ramp 0.1 us, 90 us; " + drive + ", tension only, bilinear "
+            "law, erosion at 95 % of the failure strain; the material data of prm/kalthoff.prm. "
+            "Angles from the notch axis (+x): *near* = total-least-squares line through the main-branch "
+            "cells within 10 mm of the tip, *initial* = the same within 20 mm, *chord* = tip to the end "
+            "of the path. The crack is the set of eroded cells connected to the notch tip; its main "
+            "branch (crack_main_branch_cells) the cells near the longest way through it from the tip, "
+            "and the path the main-branch cells binned along that way. Initiation time = first crack-tip sample "
             "(every 0.25 us) with an eroded cell at the tip. Peak speed = largest growth of the "
             "crack-path length over at least 3 us (peak_speed_over_cR) and over at least 10 us "
             "(peak_speed_smoothed_over_cR). Structured meshes snap the notch to grid lines "
