@@ -110,6 +110,8 @@ for mesh, method, sets in runs:
         cells=s["cells"], steps=s["steps"], wall_s=m["wall_time"],
         crack_angle_near_deg=m.get("crack_angle_near_deg", float("nan")),
         peak_speed_smoothed_over_cR=m.get("peak_crack_speed_smoothed_over_cR", float("nan")),
+        peak_front_speed_over_cR=m.get("peak_front_speed_over_cR", ""),
+        peak_front_speed_smoothed_over_cR=m.get("peak_front_speed_smoothed_over_cR", ""),
         dissipated_J_per_m=m["dissipated_energy"], eroded_cells=m["eroded_cells"],
         crack_cells=m["crack_cells"], crack_main_branch_cells=m.get("crack_main_branch_cells", ""),
         crack_exited=m["crack_exited"],
@@ -126,7 +128,8 @@ if args.only_run:
 
 cols = ["mesh", "method", "crack_angle_initial_deg", "crack_angle_chord_deg", "initiation_time_us",
         "peak_speed_over_cR", "cells", "steps", "wall_s", "crack_angle_near_deg",
-        "peak_speed_smoothed_over_cR", "dissipated_J_per_m", "eroded_cells", "crack_cells",
+        "peak_speed_smoothed_over_cR", "peak_front_speed_over_cR", "peak_front_speed_smoothed_over_cR",
+        "dissipated_J_per_m", "eroded_cells", "crack_cells",
         "crack_main_branch_cells", "crack_exited", "notch_y_mm", "notch_tip_x_mm", "energy_error_max", "status"]
 os.makedirs(os.path.join(ROOT, "results"), exist_ok=True)
 with open(os.path.join(ROOT, "results", args.name + ".csv"), "w", newline="") as f:
@@ -240,7 +243,10 @@ with open(md, "w") as f:
             "and the path the main-branch cells binned along that way. Initiation time = first crack-tip sample "
             "(every 0.25 us) with an eroded cell at the tip. Peak speed = largest growth of the "
             "crack-path length over at least 3 us (peak_speed_over_cR) and over at least 10 us "
-            "(peak_speed_smoothed_over_cR). Structured meshes snap the notch to grid lines "
+            "(peak_speed_smoothed_over_cR); peak_front_speed(_smoothed)_over_cR = the same on the crack "
+            "front along the final main branch (the farthest position along it eroded so far, from "
+            "each cell's erosion time), which counts a segment eroding ahead of the tip when it "
+            "erodes and not when it joins. Structured meshes snap the notch to grid lines "
             "(notch_y_mm, notch_tip_x_mm); unstructured meshes come from "
             "examples/kalthoff/kalthoff_unstructured.geo.\n\n")
     f.write("| " + " | ".join(cols) + " |\n|" + "---|" * len(cols) + "\n")

@@ -171,7 +171,9 @@ namespace fracas
               position.push_back(g[at]);
             }
         }
-      r.main_cells = main_cells.size();
+      r.main_cells    = main_cells.size();
+      r.main_index    = main_cells;
+      r.main_position = position;
 
       // Polyline: mean centres of the main-branch cells in bins of position along the spine, bin
       // width = the mean size.
@@ -226,6 +228,22 @@ namespace fracas
         }
       r.angle_chord_deg = std::atan2(r.end.y - tip.y, r.end.x - tip.x) * 180. / M_PI;
       return r;
+    }
+
+    std::vector<TipSample> front_track(std::vector<std::pair<double, double>> time_position)
+    {
+      std::sort(time_position.begin(), time_position.end());
+      std::vector<TipSample> track{TipSample{}};
+      double                 farthest = 0;
+      for (const auto &[t, s] : time_position)
+        {
+          farthest = std::max(farthest, s);
+          if (t == track.back().t)
+            track.back().length = farthest;
+          else
+            track.push_back(TipSample{t, 0, 0, farthest, 0, 0});
+        }
+      return track;
     }
 
     double peak_speed(const std::vector<TipSample> &track, const double window)
@@ -387,6 +405,8 @@ namespace fracas
           track.push_back(kalthoff::TipSample{t, 0, 0, 0, 0, 0});
           return;
         }
+      for (const auto &c : failed)
+        eroded_at.emplace(cell_key(c), t); // keeps the first sample that saw the cell eroded
       const auto           crack = kalthoff::measure_crack(failed, {notch_x, notch_y}, connection, fit_radius);
       kalthoff::TipSample  s{t, crack.end.x, crack.end.y, crack.length, crack.cells, failed.size()};
       if (crack.cells == 0)
@@ -411,10 +431,19 @@ namespace fracas
           f << p.x << ',' << p.y << '\n';
       }
       {
+        // Every eroded cell: the first crack sample that saw it eroded (the end time if none did),
+        // and for the main branch its position along the spine (-1 elsewhere).
+        std::vector<double> position(failed.size(), -1.);
+        for (std::size_t m = 0; m < crack.main_index.size(); ++m)
+          position[crack.main_index[m]] = crack.main_position[m];
         std::ofstream f(P.output_directory + "/crack_cells.csv");
-        f << "x,y,h\n" << std::setprecision(8);
-        for (const auto &c : failed)
-          f << c.x << ',' << c.y << ',' << c.h << '\n';
+        f << "x,y,h,eroded_at,main_branch_position\n" << std::setprecision(8);
+        for (std::size_t i = 0; i < failed.size(); ++i)
+          {
+            const auto it = eroded_at.find(cell_key(failed[i]));
+            f << failed[i].x << ',' << failed[i].y << ',' << failed[i].h << ','
+              << (it != eroded_at.end() ? it->second : end_time) << ',' << position[i] << '\n';
+          }
       }
       {
         std::ofstream f(P.output_directory + "/crack_tip.csv");
@@ -432,6 +461,16 @@ namespace fracas
           }
       const double v_peak   = kalthoff::peak_speed(track, speed_window);
       const double v_smooth = kalthoff::peak_speed(track, smooth_window);
+      // The same two windows on the crack front along the final main branch.
+      std::vector<std::pair<double, double>> time_position;
+      for (std::size_t m = 0; m < crack.main_index.size(); ++m)
+        {
+          const auto it = eroded_at.find(cell_key(failed[crack.main_index[m]]));
+          time_position.emplace_back(it != eroded_at.end() ? it->second : end_time, crack.main_position[m]);
+        }
+      const auto   front          = kalthoff::front_track(time_position);
+      const double v_front        = kalthoff::peak_speed(front, speed_window);
+      const double v_front_smooth = kalthoff::peak_speed(front, smooth_window);
       const auto   near     = kalthoff::measure_crack(failed, tip, connection, near_radius);
       // Where the crack ends: on the boundary if its last bin lies within two cell sizes of it.
       double hmax = 0;
@@ -478,6 +517,8 @@ namespace fracas
       metrics.set("peak_crack_speed_smoothed", v_smooth);
       metrics.set("peak_crack_speed_smoothed_over_cR", v_smooth / c_R);
       metrics.set("peak_crack_speed_smoothing_window", smooth_window);
+      metrics.set("peak_front_speed_over_cR", v_front / c_R);
+      metrics.set("peak_front_speed_smoothed_over_cR", v_front_smooth / c_R);
       metrics.set("rayleigh_speed", c_R);
       metrics.set("dissipated_energy", dissipated);
       metrics.set("wall_time", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
@@ -493,6 +534,12 @@ namespace fracas
            c_R = 2803;
     std::chrono::steady_clock::time_point wall_start;
     mutable std::vector<kalthoff::TipSample> track;
+    /** Rank 0: first sample time at which each eroded cell (by its centre) was seen eroded. */
+    mutable std::map<std::pair<long long, long long>, double> eroded_at;
+    static std::pair<long long, long long> cell_key(const kalthoff::FailedCell &c)
+    {
+      return {std::llround(c.x * 1e9), std::llround(c.y * 1e9)};
+    }
 
     /** Centres and sizes of the eroded cells of all ranks, on rank 0 (collective). */
     std::vector<kalthoff::FailedCell> gather_failed(const SolidProblem<dim> &P) const

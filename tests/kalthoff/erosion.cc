@@ -211,4 +211,26 @@ BOOST_AUTO_TEST_CASE(crack_measurement_on_synthetic_cells)
       track.push_back({t, 0, 0, L, 0, 0});
     }
   BOOST_TEST(std::abs(peak_speed(track, 2e-6) - 2000.) < 1e-6);
+
+  // Crack front: a crack grows from the tip at 1000 m/s to 10 mm (10 us); a segment erodes ahead
+  // of it from 20 to 30 mm, both ends growing at 1000 m/s from 12 us (so it starts at 25 mm), and
+  // joins at 17 us. The connected length would jump by 20 mm at the join; the front moves at
+  // most 1000 m/s, and jumps 15 mm once, when the segment nucleates.
+  std::vector<std::pair<double, double>> events;
+  for (int k = 1; k <= 10; ++k)
+    events.push_back({k * 1e-6, k * 1e-3});
+  for (int k = 0; k <= 5; ++k)
+    {
+      events.push_back({12e-6 + k * 1e-6, 25e-3 + k * 1e-3});
+      events.push_back({12e-6 + k * 1e-6, 25e-3 - k * 1e-3});
+    }
+  const auto f = front_track(events);
+  BOOST_TEST(f.front().t == 0.);
+  BOOST_TEST(std::abs(f.back().length - 30e-3) < 1e-12);
+  for (std::size_t i = 1; i < f.size(); ++i)
+    BOOST_TEST(f[i].length >= f[i - 1].length); // the front never recedes
+  // Over 10 us windows: 3 -> 13 us, (26 - 3) mm / 10 us, the nucleation included; the join at
+  // 17 us adds nothing.
+  BOOST_TEST(std::abs(peak_speed(f, 10e-6) - 2300.) < 1e-6);
+  BOOST_TEST(std::abs(peak_speed(f, 1e-6) - 15e-3 / 2e-6) < 1e-6); // the nucleation jump, 10 -> 25 mm in 2 us
 }

@@ -3,6 +3,7 @@
 // unit tested without a mesh: the crack is the set of failed (eroded) cells connected to the
 // notch tip; its path, angles and length; the peak speed of a tip history.
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace fracas
@@ -27,6 +28,8 @@ namespace fracas
       unsigned int        fit_cells         = 0;
       std::size_t         cells             = 0; // cells connected to the tip
       std::size_t         main_cells        = 0; // of those, the cells of the main branch
+      std::vector<unsigned int> main_index;        // the main-branch cells (indices into the input)
+      std::vector<double>       main_position;     // their position along the spine (m)
     };
     struct TipSample
     {
@@ -42,6 +45,11 @@ namespace fracas
         size); the line fit and the chord use the main branch only. */
     CrackPath measure_crack(const std::vector<FailedCell> &failed, const Point2 &tip,
                             double connection, double fit_radius);
+    /** Crack front along the final main branch: from (erosion time, spine position) of its cells,
+        the history of the farthest position eroded so far (a TipSample track whose length is that
+        position, starting at (0, 0)). Unlike the length of the crack connected to the tip, it
+        grows when a segment erodes ahead of the tip, not when that segment later joins. */
+    std::vector<TipSample> front_track(std::vector<std::pair<double, double>> time_position);
     /** Largest (length(t_j) - length(t_i)) / (t_j - t_i) over pairs at least window apart. */
     double peak_speed(const std::vector<TipSample> &track, double window);
   } // namespace kalthoff
