@@ -225,6 +225,32 @@ namespace fracas
       return 1. / std::sqrt(sum);
     }
 
+    namespace
+    {
+      /** Root s >= 0 of f(s) = sum_# x2_# / (r_# (1 + s w_#))^2 - 1 (eq. 4.31 and its
+          overflow-weighted variant) by Newton's method from s = 0 (f(0) > 0): f is convex and
+          decreasing for s >= 0, so the iterates increase monotonically to the root. */
+      double scaling_root(const Eigen::Vector3d &x2, const Eigen::Vector3d &r, const Eigen::Vector3d &w)
+      {
+        double s = 0.;
+        for (int it = 0; it < 100; ++it)
+          {
+            double fs = -1., df = 0.;
+            for (int i = 0; i < 3; ++i)
+              {
+                const double g = 1. + s * w[i];
+                fs += x2[i] / (r[i] * r[i] * g * g);
+                df -= 2. * x2[i] * w[i] / (r[i] * r[i] * g * g * g);
+              }
+            const double ds = -fs / df;
+            s += ds;
+            if (std::abs(ds) <= 1e-15 * (1. + s))
+              break;
+          }
+        return s;
+      }
+    } // namespace
+
     double OrthotropicDamageModel::expand_surface(Eigen::Vector3d &r, const double k,
                                                   const Eigen::Vector3d &q)
     {
@@ -239,23 +265,8 @@ namespace fracas
         }
       if (!(f > 0.))
         return 0.;
-      // eq. 4.31 by Newton's method from s = 0; f(s) is convex and decreasing, so the iterates
-      // increase monotonically to the root.
-      double s = 0.;
-      for (int it = 0; it < 100; ++it)
-        {
-          double fs = -1., df = 0.;
-          for (int i = 0; i < 3; ++i)
-            {
-              const double g = 1. + s * aq[i];
-              fs += x2[i] / (r[i] * r[i] * g * g);
-              df -= 2. * x2[i] * aq[i] / (r[i] * r[i] * g * g * g);
-            }
-          const double ds = -fs / df;
-          s += ds;
-          if (std::abs(ds) <= 1e-15 * (1. + s))
-            break;
-        }
+      // eq. 4.31 by Newton's method from s = 0.
+      const double s = scaling_root(x2, r, aq);
       // eq. 4.30: ^d k'_# := (1 + s* |Q'_#*|) ^d k'_#; the surface never shrinks.
       for (int i = 0; i < 3; ++i)
         r[i] *= std::max(1., 1. + s * aq[i]);
@@ -311,23 +322,9 @@ namespace fracas
       if (!(sum > 1.))
         return 0.;
       const Eigen::Vector3d w = t / sum;
-      // f(s) = sum_# t_# / (1 + s w_#)^2 - 1 is convex and decreasing for s >= 0: Newton's method
-      // from s = 0 increases monotonically to the root, as for eq. 4.31.
-      double s = 0.;
-      for (int it = 0; it < 100; ++it)
-        {
-          double fs = -1., df = 0.;
-          for (int i = 0; i < 3; ++i)
-            {
-              const double g = 1. + s * w[i];
-              fs += t[i] / (g * g);
-              df -= 2. * t[i] * w[i] / (g * g * g);
-            }
-          const double ds = -fs / df;
-          s += ds;
-          if (std::abs(ds) <= 1e-15 * (1. + s))
-            break;
-        }
+      // f(s) = sum_# t_# / (1 + s w_#)^2 - 1, the root as for eq. 4.31 (radii 1: the same
+      // arithmetic as t_# / (1 + s w_#)^2).
+      const double s = scaling_root(t, Eigen::Vector3d::Ones(), w);
       for (int i = 0; i < 3; ++i)
         r[i] *= 1. + s * w[i];
       return s;
