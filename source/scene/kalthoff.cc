@@ -62,25 +62,31 @@ namespace fracas
             in[i] = 1;
             queue.push_back(i);
           }
+      // Calls visit(j, distance) for every failed cell j closer to c than connection * max(h).
+      const auto for_each_neighbour = [&](const FailedCell &c, const auto &visit) {
+        const auto kk = key(c.x, c.y);
+        for (long di = -1; di <= 1; ++di)
+          for (long dj = -1; dj <= 1; ++dj)
+            {
+              const auto it = grid.find({kk.first + di, kk.second + dj});
+              if (it == grid.end())
+                continue;
+              for (const unsigned int j : it->second)
+                {
+                  const double d = std::hypot(failed[j].x - c.x, failed[j].y - c.y);
+                  if (d <= connection * std::max(c.h, failed[j].h))
+                    visit(j, d);
+                }
+            }
+      };
       for (std::size_t k = 0; k < queue.size(); ++k)
-        {
-          const auto &c  = failed[queue[k]];
-          const auto  kk = key(c.x, c.y);
-          for (long di = -1; di <= 1; ++di)
-            for (long dj = -1; dj <= 1; ++dj)
-              {
-                const auto it = grid.find({kk.first + di, kk.second + dj});
-                if (it == grid.end())
-                  continue;
-                for (const unsigned int j : it->second)
-                  if (!in[j] && std::hypot(failed[j].x - c.x, failed[j].y - c.y) <=
-                                  connection * std::max(c.h, failed[j].h))
-                    {
-                      in[j] = 1;
-                      queue.push_back(j);
-                    }
-              }
-        }
+        for_each_neighbour(failed[queue[k]], [&](const unsigned int j, double) {
+          if (!in[j])
+            {
+              in[j] = 1;
+              queue.push_back(j);
+            }
+        });
       if (queue.empty())
         return r;
       r.cells = queue.size();
@@ -94,9 +100,9 @@ namespace fracas
       const std::size_t   nc = queue.size();
       std::vector<double> g(nc, std::numeric_limits<double>::infinity());
       std::vector<long>   pred(nc, -1);
-      std::map<unsigned int, std::size_t> local; // failed index -> crack index
+      std::vector<long>   local(failed.size(), -1); // failed index -> crack index
       for (std::size_t k = 0; k < nc; ++k)
-        local[queue[k]] = k;
+        local[queue[k]] = static_cast<long>(k);
       using Item = std::pair<double, std::size_t>;
       std::vector<Item> heap;
       for (std::size_t k = 0; k < nc; ++k)
@@ -113,32 +119,20 @@ namespace fracas
       while (!heap.empty())
         {
           std::pop_heap(heap.begin(), heap.end(), later);
-          const auto [gk, k] = heap.back();
+          const double      gk = heap.back().first;
+          const std::size_t k  = heap.back().second;
           heap.pop_back();
           if (gk > g[k])
             continue;
-          const auto &c  = failed[queue[k]];
-          const auto  kk = key(c.x, c.y);
-          for (long di = -1; di <= 1; ++di)
-            for (long dj = -1; dj <= 1; ++dj)
-              {
-                const auto it = grid.find({kk.first + di, kk.second + dj});
-                if (it == grid.end())
-                  continue;
-                for (const unsigned int j : it->second)
-                  {
-                    const auto lj = local.find(j);
-                    if (lj == local.end())
-                      continue;
-                    const double d = std::hypot(failed[j].x - c.x, failed[j].y - c.y);
-                    if (d > connection * std::max(c.h, failed[j].h) || gk + d >= g[lj->second])
-                      continue;
-                    g[lj->second]    = gk + d;
-                    pred[lj->second] = static_cast<long>(k);
-                    heap.push_back({gk + d, lj->second});
-                    std::push_heap(heap.begin(), heap.end(), later);
-                  }
-              }
+          for_each_neighbour(failed[queue[k]], [&](const unsigned int j, const double d) {
+            const long lj = local[j];
+            if (lj < 0 || gk + d >= g[lj])
+              return;
+            g[lj]    = gk + d;
+            pred[lj] = static_cast<long>(k);
+            heap.push_back({gk + d, static_cast<std::size_t>(lj)});
+            std::push_heap(heap.begin(), heap.end(), later);
+          });
         }
       std::size_t far = 0;
       for (std::size_t k = 1; k < nc; ++k)
