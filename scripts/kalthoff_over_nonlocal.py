@@ -32,7 +32,10 @@ for n in [int(x) for x in a.meshes.split(",")]:
             cmd = [a.fracas, "prm/kalthoff.prm", "--output-dir", d,
                    "--set", f"Scene/Kalthoff/Cells={n}",
                    "--set", "Material model/Orthotropic damage/Regularization=staggered nonlocal",
-                   "--set", f"Material model/Orthotropic damage/Over-nonlocal factor={m}"]
+                   "--set", f"Material model/Orthotropic damage/Over-nonlocal factor={m}",
+                   # the model of this study (before session 14's default): isotropic, strain-driven
+                   "--set", "Material model/Orthotropic damage/Effective strain=principal strains",
+                   "--set", "Material model/Orthotropic damage/Isotropic damage=true"]
             t0 = time.time()
             r = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
             if r.returncode != 0:

@@ -88,6 +88,10 @@ for v in [x for x in args.variants.split(",") if x]:
            "--set", "Output/VTU frames=0", "--set", "Scene/Kalthoff/Cells=%d" % args.cells,
            # the study is of the rescaled law (the prm's default is staggered nonlocal)
            "--set", "Material model/Orthotropic damage/Regularization=rescaling"]
+    # The model this study was made with (results/kalthoff_sensitivity.md, before session 14 made
+    # the orthotropic, stress-driven model the prm's default): isotropic, strain-driven.
+    for s in [M + "Effective strain=principal strains", M + "Isotropic damage=true"]:
+        cmd += ["--set", s]
     for s in sets:
         cmd += ["--set", s]
     stamp = os.path.join(out, "command.txt")
