@@ -72,6 +72,19 @@ for n in split(args.none_meshes):
     runs.append(("%sx%s" % (n, n), "none", ["Scene/Kalthoff/Cells=%s" % n]))
 
 runs = [r for r in runs if "%s:%s" % (r[1], r[0]) not in args.skip]
+
+
+def built_from():
+    """The commit of the work tree (the build is assumed to be of it), and whether the tracked
+    files differ from it."""
+    c = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
+                       cwd=ROOT).stdout.strip()
+    d = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], capture_output=True,
+                       text=True, cwd=ROOT).stdout.strip()
+    return c + (" (with uncommitted changes)" if d else "")
+
+
+run_commits = set()
 rows = []
 for mesh, method, sets in runs:
     out = os.path.join(args.out, "%s_%s" % (method.replace(" ", "_"), mesh.replace(" ", "_")))
@@ -94,6 +107,10 @@ for mesh, method, sets in runs:
             continue
         with open(stamp, "w") as f:
             f.write(" ".join(cmd))
+        with open(os.path.join(out, "commit.txt"), "w") as f:
+            f.write(built_from())
+    cfile = os.path.join(out, "commit.txt")
+    run_commits.add(open(cfile).read().strip() if os.path.exists(cfile) else "not recorded")
     with open(os.path.join(out, "summary.json")) as f:
         s = json.load(f)
     m = s["metrics"]
@@ -162,7 +179,7 @@ for method in methods:
     plt.close(fig)
 
 # Speed-accuracy: angle error and crack speed against wall time.
-fig, axs = plt.subplots(1, 2, figsize=(10, 4.2))
+fig, axs = plt.subplots(1, 3, figsize=(14, 4.2))
 marks = {"rescaling": "o", "staggered nonlocal": "s", "none": "^"}
 colors = {"rescaling": "C0", "staggered nonlocal": "C3", "none": "C2"}
 for method in methods:
@@ -179,9 +196,16 @@ for method in methods:
                 label=method + " (3 us window)")
     axs[1].plot(t, [r["peak_speed_smoothed_over_cR"] for r in ok], marks.get(method, "x"), color=c,
                 label=method + " (10 us window)")
+    front = [r for r in ok if r.get("peak_front_speed_over_cR", "") != ""]
+    axs[2].plot([r["wall_s"] for r in front], [r["peak_front_speed_over_cR"] for r in front],
+                marks.get(method, "x"), color=c, mfc="none", label=method + " (3 us window)")
+    axs[2].plot([r["wall_s"] for r in front], [r["peak_front_speed_smoothed_over_cR"] for r in front],
+                marks.get(method, "x"), color=c, label=method + " (10 us window)")
     for r in ok:
         axs[0].annotate(r["mesh"], (r["wall_s"], abs(r["crack_angle_initial_deg"] - TARGET)), fontsize=6)
         axs[1].annotate(r["mesh"], (r["wall_s"], r["peak_speed_smoothed_over_cR"]), fontsize=6)
+    for r in front:
+        axs[2].annotate(r["mesh"], (r["wall_s"], r["peak_front_speed_over_cR"]), fontsize=6)
 for ax in axs:
     ax.set_xscale("log")
     ax.set_xlabel("wall time (s, 1 rank, shared machine)")
@@ -190,9 +214,11 @@ axs[0].set_yscale("symlog", linthresh=1)
 axs[0].set_ylim(0, 200)
 axs[0].axhline(5, color="k", ls=":", lw=1)
 axs[0].set_ylabel("|crack angle - 70 deg| (deg)")
-axs[1].set_yscale("log")
-axs[1].axhline(1, color="k", ls=":", lw=1)
-axs[1].set_ylabel("peak crack speed / c_R")
+for ax, what in ((axs[1], "connected length"), (axs[2], "front along the main branch")):
+    ax.set_yscale("log")
+    ax.axhline(1, color="k", ls=":", lw=1)
+    ax.set_ylabel("peak crack speed / c_R")
+    ax.set_title(what, fontsize=9)
 fig.suptitle("Kalthoff: accuracy and crack speed against cost")
 fig.tight_layout()
 fig.savefig(os.path.join(ROOT, "results", args.name + "_speed_accuracy.png"), dpi=120)
@@ -230,10 +256,12 @@ with open(md, "w") as f:
     if args.name != "kalthoff":
         extra += " --name %s --out %s" % (args.name, os.path.relpath(args.out, ROOT))
     f.write("Produced by `/usr/bin/python3 scripts/kalthoff_study.py --meshes %s --methods \"%s\" "
-            "--none-meshes %s --unstructured %s --ranks %d%s` at commit `%s`%s, on the shared 2-core "
-            "development machine (wall times are indicative only: other jobs were running).\n\n"
+            "--none-meshes %s --unstructured %s --ranks %d%s`; runs made at commit %s (tables written "
+            "at `%s`%s), on the shared 2-core development machine (wall times are indicative only: "
+            "other jobs were running).\n\n"
             % (args.meshes, args.methods, args.none_meshes, args.unstructured, args.ranks, extra,
-               commit, " (with uncommitted changes)" if dirty else ""))
+               ", ".join("`%s`" % c for c in sorted(run_commits)), commit,
+               " with uncommitted changes" if dirty else ""))
     f.write("Half model, plane strain, v0 = 16.5 m/s, ramp 0.1 us, 90 us; " + drive + ", tension only, bilinear "
             "law, erosion at 95 % of the failure strain; the material data of prm/kalthoff.prm. "
             "Angles from the notch axis (+x): *near* = total-least-squares line through the main-branch "
