@@ -103,7 +103,9 @@ namespace fracas
                       "(in-plane ones in 2D), d_a the axis-1 tension weight for lambda_a >= 0 and "
                       "the axis-1 compression weight otherwise. 'principal stresses' (not in the seed): "
                       "the same sum over the principal values of the undamaged stress L' eps' "
-                      "divided by E'_1 (a Rankine-type drive; in 2D the in-plane ones).");
+                      "divided by E'_1 (a Rankine-type drive; in 2D the in-plane ones). With orthotropic "
+                      "elastic constants the onset and failure strains are then in units of "
+                      "stress / E'_1 along every axis.");
     prm.declare_entry("Tension weights", "1, 1, 1", List(Double(0., 1e3), 3, 3),
                       "D'_11, D'_22, D'_33 for positive normal strain (dimensionless).");
     prm.declare_entry("Compression weights", "1, 1, 1", List(Double(0., 1e3), 3, 3),
