@@ -79,6 +79,7 @@ namespace fracas
                 }
             }
       };
+      const std::size_t n_seeds = queue.size(); // the cells next to the tip
       for (std::size_t k = 0; k < queue.size(); ++k)
         for_each_neighbour(failed[queue[k]], [&](const unsigned int j, double) {
           if (!in[j])
@@ -105,14 +106,10 @@ namespace fracas
         local[queue[k]] = static_cast<long>(k);
       using Item = std::pair<double, std::size_t>;
       std::vector<Item> heap;
-      for (std::size_t k = 0; k < nc; ++k)
+      for (std::size_t k = 0; k < n_seeds; ++k)
         {
-          const auto &c = failed[queue[k]];
-          if (std::hypot(c.x - tip.x, c.y - tip.y) <= connection * c.h)
-            {
-              g[k] = std::hypot(c.x - tip.x, c.y - tip.y);
-              heap.push_back({g[k], k});
-            }
+          g[k] = std::hypot(failed[queue[k]].x - tip.x, failed[queue[k]].y - tip.y);
+          heap.push_back({g[k], k});
         }
       const auto later = [](const Item &a, const Item &b) { return a.first > b.first; };
       std::make_heap(heap.begin(), heap.end(), later);
@@ -142,32 +139,42 @@ namespace fracas
       for (long k = static_cast<long>(far); k >= 0; k = pred[k])
         spine.push_back(static_cast<std::size_t>(k));
       std::reverse(spine.begin(), spine.end());
-      // Every crack cell: its nearest spine cell; main branch if within 'reach' of the spine.
-      std::vector<unsigned int> main_cells;
-      std::vector<double>       position; // geodesic distance of the nearest spine cell
-      for (std::size_t k = 0; k < nc; ++k)
+      // Every crack cell: its nearest spine cell (first in spine order on a tie); main branch if
+      // within 'reach' of the spine. Cells within reach of a spine cell lie in its 3 x 3 bins.
+      std::vector<double>      best(nc, std::numeric_limits<double>::infinity());
+      std::vector<std::size_t> nearest(nc, 0);
+      for (const std::size_t q : spine)
         {
-          const auto &c    = failed[queue[k]];
-          double      best = std::numeric_limits<double>::infinity();
-          std::size_t at   = 0;
-          for (const std::size_t q : spine)
-            {
-              const double d = std::hypot(failed[queue[q]].x - c.x, failed[queue[q]].y - c.y);
-              if (d < best)
-                {
-                  best = d;
-                  at   = q;
-                }
-            }
-          if (best <= reach)
-            {
-              main_cells.push_back(queue[k]);
-              position.push_back(g[at]);
-            }
+          const auto &sc = failed[queue[q]];
+          const auto  kk = key(sc.x, sc.y);
+          for (long di = -1; di <= 1; ++di)
+            for (long dj = -1; dj <= 1; ++dj)
+              {
+                const auto it = grid.find({kk.first + di, kk.second + dj});
+                if (it == grid.end())
+                  continue;
+                for (const unsigned int j : it->second)
+                  {
+                    const long lj = local[j];
+                    if (lj < 0)
+                      continue;
+                    const double d = std::hypot(sc.x - failed[j].x, sc.y - failed[j].y);
+                    if (d < best[lj])
+                      {
+                        best[lj]    = d;
+                        nearest[lj] = q;
+                      }
+                  }
+              }
         }
-      r.main_cells    = main_cells.size();
-      r.main_index    = main_cells;
-      r.main_position = position;
+      std::vector<unsigned int> &main_cells = r.main_index;
+      std::vector<double>       &position   = r.main_position; // geodesic distance of the nearest spine cell
+      for (std::size_t k = 0; k < nc; ++k)
+        if (best[k] <= reach)
+          {
+            main_cells.push_back(queue[k]);
+            position.push_back(g[nearest[k]]);
+          }
 
       // Polyline: mean centres of the main-branch cells in bins of position along the spine, bin
       // width = the mean size.
@@ -424,20 +431,21 @@ namespace fracas
         for (const auto &p : crack.path)
           f << p.x << ',' << p.y << '\n';
       }
+      // Every eroded cell: the first crack sample that saw it eroded (the end time if none did).
+      std::vector<double> eroded_time(failed.size(), end_time);
+      for (std::size_t i = 0; i < failed.size(); ++i)
+        if (const auto it = eroded_at.find(cell_key(failed[i])); it != eroded_at.end())
+          eroded_time[i] = it->second;
       {
-        // Every eroded cell: the first crack sample that saw it eroded (the end time if none did),
-        // and for the main branch its position along the spine (-1 elsewhere).
+        // Its erosion time and, on the main branch, its position along the spine (-1 elsewhere).
         std::vector<double> position(failed.size(), -1.);
         for (std::size_t m = 0; m < crack.main_index.size(); ++m)
           position[crack.main_index[m]] = crack.main_position[m];
         std::ofstream f(P.output_directory + "/crack_cells.csv");
         f << "x,y,h,eroded_at,main_branch_position\n" << std::setprecision(8);
         for (std::size_t i = 0; i < failed.size(); ++i)
-          {
-            const auto it = eroded_at.find(cell_key(failed[i]));
-            f << failed[i].x << ',' << failed[i].y << ',' << failed[i].h << ','
-              << (it != eroded_at.end() ? it->second : end_time) << ',' << position[i] << '\n';
-          }
+          f << failed[i].x << ',' << failed[i].y << ',' << failed[i].h << ',' << eroded_time[i] << ','
+            << position[i] << '\n';
       }
       {
         std::ofstream f(P.output_directory + "/crack_tip.csv");
@@ -458,10 +466,7 @@ namespace fracas
       // The same two windows on the crack front along the final main branch.
       std::vector<std::pair<double, double>> time_position;
       for (std::size_t m = 0; m < crack.main_index.size(); ++m)
-        {
-          const auto it = eroded_at.find(cell_key(failed[crack.main_index[m]]));
-          time_position.emplace_back(it != eroded_at.end() ? it->second : end_time, crack.main_position[m]);
-        }
+        time_position.emplace_back(eroded_time[crack.main_index[m]], crack.main_position[m]);
       const auto   front          = kalthoff::front_track(time_position);
       const double v_front        = kalthoff::peak_speed(front, speed_window);
       const double v_front_smooth = kalthoff::peak_speed(front, smooth_window);
@@ -491,7 +496,7 @@ namespace fracas
       metrics.set("notch_tip_x", notch_x);
       metrics.set("notch_y", notch_y);
       metrics.set("crack_cells", static_cast<unsigned long>(crack.cells));
-      metrics.set("crack_main_branch_cells", static_cast<unsigned long>(crack.main_cells));
+      metrics.set("crack_main_branch_cells", static_cast<unsigned long>(crack.main_index.size()));
       metrics.set("eroded_cells", static_cast<unsigned long>(failed.size()));
       metrics.set("crack_angle_initial_deg", crack.fit_cells >= 2 ? crack.angle_initial_deg : -1.);
       metrics.set("crack_angle_fit_cells", crack.fit_cells);

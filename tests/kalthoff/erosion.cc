@@ -193,12 +193,12 @@ BOOST_AUTO_TEST_CASE(crack_measurement_on_synthetic_cells)
     branched.push_back({fork.x + k * h * std::cos(-M_PI / 3.), fork.y + k * h * std::sin(-M_PI / 3.), h});
   const auto cb = measure_crack(branched, {0.05, 0.025}, 2.5, 0.02);
   BOOST_TEST(cb.cells == 90U);
-  BOOST_TEST(cb.main_cells < 66U);
-  BOOST_TEST(cb.main_cells >= 60U);
+  BOOST_TEST(cb.main_index.size() < 66U);
+  BOOST_TEST(cb.main_index.size() >= 60U);
   BOOST_TEST(std::abs(cb.angle_initial_deg - 70.) < 3.);
   BOOST_TEST(std::abs(cb.angle_chord_deg - 70.) < 1.);
   BOOST_TEST(std::abs(cb.length - 59.5 * h) < 2.5 * h);
-  BOOST_TEST(c.main_cells == c.cells); // an unbranched crack is all main branch
+  BOOST_TEST(c.main_index.size() == c.cells); // an unbranched crack is all main branch
   // Nothing near the tip: no crack.
   BOOST_TEST(measure_crack({{0.002, 0.002, h}}, {0.05, 0.025}, 2.5, 0.02).cells == 0U);
 

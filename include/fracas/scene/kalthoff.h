@@ -27,8 +27,7 @@ namespace fracas
       double              angle_chord_deg   = 0; // tip to end, from +x
       unsigned int        fit_cells         = 0;
       std::size_t         cells             = 0; // cells connected to the tip
-      std::size_t         main_cells        = 0; // of those, the cells of the main branch
-      std::vector<unsigned int> main_index;        // the main-branch cells (indices into the input)
+      std::vector<unsigned int> main_index;        // of those, the main-branch cells (indices into the input)
       std::vector<double>       main_position;     // their position along the spine (m)
     };
     struct TipSample
