@@ -74,6 +74,10 @@ for n in split(args.none_meshes):
 runs = [r for r in runs if "%s:%s" % (r[1], r[0]) not in args.skip]
 
 
+def run_dir(mesh, method):
+    return os.path.join(args.out, "%s_%s" % (method.replace(" ", "_"), mesh.replace(" ", "_")))
+
+
 def built_from():
     """The commit of the work tree (the build is assumed to be of it), and whether the tracked
     files differ from it."""
@@ -87,7 +91,7 @@ def built_from():
 run_commits = set()
 rows = []
 for mesh, method, sets in runs:
-    out = os.path.join(args.out, "%s_%s" % (method.replace(" ", "_"), mesh.replace(" ", "_")))
+    out = run_dir(mesh, method)
     cmd = [args.fracas, os.path.join(ROOT, "prm", "kalthoff.prm"), "--output-dir", out,
            "--set", "Output/VTU frames=0",
            "--set", "Material model/Orthotropic damage/Regularization=%s" % method]
@@ -224,15 +228,11 @@ fig.tight_layout()
 fig.savefig(os.path.join(ROOT, "results", args.name + "_speed_accuracy.png"), dpi=120)
 plt.close(fig)
 
-commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
-                        cwd=ROOT).stdout.strip()
-dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], capture_output=True,
-                       text=True, cwd=ROOT).stdout.strip()
+written_at = built_from()
 # The damage drive as the runs read it (their parameters.prm).
 drive = "damage drive unknown"
 for mesh, method, sets in runs:
-    prm_out = os.path.join(args.out, "%s_%s" % (method.replace(" ", "_"), mesh.replace(" ", "_")),
-                           "parameters.prm")
+    prm_out = os.path.join(run_dir(mesh, method), "parameters.prm")
     if os.path.exists(prm_out):
         got = {}
         for line in open(prm_out):
@@ -257,11 +257,10 @@ with open(md, "w") as f:
         extra += " --name %s --out %s" % (args.name, os.path.relpath(args.out, ROOT))
     f.write("Produced by `/usr/bin/python3 scripts/kalthoff_study.py --meshes %s --methods \"%s\" "
             "--none-meshes %s --unstructured %s --ranks %d%s`; runs made at commit %s (tables written "
-            "at `%s`%s), on the shared 2-core development machine (wall times are indicative only: "
+            "at %s), on the shared 2-core development machine (wall times are indicative only: "
             "other jobs were running).\n\n"
             % (args.meshes, args.methods, args.none_meshes, args.unstructured, args.ranks, extra,
-               ", ".join("`%s`" % c for c in sorted(run_commits)), commit,
-               " with uncommitted changes" if dirty else ""))
+               ", ".join("`%s`" % c for c in sorted(run_commits)), written_at))
     f.write("Half model, plane strain, v0 = 16.5 m/s, ramp 0.1 us, 90 us; " + drive + ", tension only, bilinear "
             "law, erosion at 95 % of the failure strain; the material data of prm/kalthoff.prm. "
             "Angles from the notch axis (+x): *near* = total-least-squares line through the main-branch "
