@@ -127,10 +127,12 @@ for mesh, method, sets in runs:
         crack_angle_initial_deg=m["crack_angle_initial_deg"],
         crack_angle_chord_deg=m["crack_angle_chord_deg"],
         initiation_time_us=m["crack_initiation_time"] * 1e6,
-        peak_speed_over_cR=m["peak_crack_speed_over_cR"],
+        peak_speed_over_cR=m.get("peak_front_speed_resolved_over_cR", float("nan")),
+        speed_window_us=m.get("peak_front_speed_resolved_window", float("nan")) * 1e6,
+        peak_length_speed_over_cR=m["peak_crack_speed_over_cR"],
         cells=s["cells"], steps=s["steps"], wall_s=m["wall_time"],
         crack_angle_near_deg=m.get("crack_angle_near_deg", float("nan")),
-        peak_speed_smoothed_over_cR=m.get("peak_crack_speed_smoothed_over_cR", float("nan")),
+        peak_length_speed_smoothed_over_cR=m.get("peak_crack_speed_smoothed_over_cR", float("nan")),
         peak_front_speed_over_cR=m.get("peak_front_speed_over_cR", ""),
         peak_front_speed_smoothed_over_cR=m.get("peak_front_speed_smoothed_over_cR", ""),
         dissipated_J_per_m=m["dissipated_energy"], eroded_cells=m["eroded_cells"],
@@ -142,14 +144,15 @@ for mesh, method, sets in runs:
     print("  %s %s -> near %.1f, initial %.1f, chord %.1f deg, t_i %.2f us, v/cR %.2f (smoothed %.2f), "
           "wall %.0f s" % (mesh, method, r["crack_angle_near_deg"], r["crack_angle_initial_deg"],
                             r["crack_angle_chord_deg"], r["initiation_time_us"], r["peak_speed_over_cR"],
-                            r["peak_speed_smoothed_over_cR"], r["wall_s"]), flush=True)
+                            r["peak_length_speed_smoothed_over_cR"], r["wall_s"]), flush=True)
 
 if args.only_run:
     raise SystemExit(0)
 
 cols = ["mesh", "method", "crack_angle_initial_deg", "crack_angle_chord_deg", "initiation_time_us",
-        "peak_speed_over_cR", "cells", "steps", "wall_s", "crack_angle_near_deg",
-        "peak_speed_smoothed_over_cR", "peak_front_speed_over_cR", "peak_front_speed_smoothed_over_cR",
+        "peak_speed_over_cR", "cells", "steps", "wall_s", "crack_angle_near_deg", "speed_window_us",
+        "peak_front_speed_over_cR", "peak_front_speed_smoothed_over_cR", "peak_length_speed_over_cR",
+        "peak_length_speed_smoothed_over_cR",
         "dissipated_J_per_m", "eroded_cells", "crack_cells",
         "crack_main_branch_cells", "crack_exited", "notch_y_mm", "notch_tip_x_mm", "energy_error_max", "status"]
 os.makedirs(os.path.join(ROOT, "results"), exist_ok=True)
@@ -196,18 +199,20 @@ for method in methods:
                 color=c, label=method + " (initial, 20 mm fit)")
     axs[0].plot(t, [abs(r["crack_angle_chord_deg"] - TARGET) for r in ok], marks.get(method, "x"),
                 color=c, mfc="none", label=method + " (chord)")
-    axs[1].plot(t, [r["peak_speed_over_cR"] for r in ok], marks.get(method, "x"), color=c, mfc="none",
+    axs[1].plot(t, [r["peak_length_speed_over_cR"] for r in ok], marks.get(method, "x"), color=c, mfc="none",
                 label=method + " (3 us window)")
-    axs[1].plot(t, [r["peak_speed_smoothed_over_cR"] for r in ok], marks.get(method, "x"), color=c,
+    axs[1].plot(t, [r["peak_length_speed_smoothed_over_cR"] for r in ok], marks.get(method, "x"), color=c,
                 label=method + " (10 us window)")
     front = [r for r in ok if r.get("peak_front_speed_over_cR", "") != ""]
     axs[2].plot([r["wall_s"] for r in front], [r["peak_front_speed_over_cR"] for r in front],
                 marks.get(method, "x"), color=c, mfc="none", label=method + " (3 us window)")
     axs[2].plot([r["wall_s"] for r in front], [r["peak_front_speed_smoothed_over_cR"] for r in front],
                 marks.get(method, "x"), color=c, label=method + " (10 us window)")
+    axs[2].plot([r["wall_s"] for r in front], [r["peak_speed_over_cR"] for r in front], "+", color=c,
+                ms=9, label=method + " (resolved window)")
     for r in ok:
         axs[0].annotate(r["mesh"], (r["wall_s"], abs(r["crack_angle_initial_deg"] - TARGET)), fontsize=6)
-        axs[1].annotate(r["mesh"], (r["wall_s"], r["peak_speed_smoothed_over_cR"]), fontsize=6)
+        axs[1].annotate(r["mesh"], (r["wall_s"], r["peak_length_speed_smoothed_over_cR"]), fontsize=6)
     for r in front:
         axs[2].annotate(r["mesh"], (r["wall_s"], r["peak_front_speed_over_cR"]), fontsize=6)
 for ax in axs:
@@ -268,12 +273,16 @@ with open(md, "w") as f:
             "of the path. The crack is the set of eroded cells connected to the notch tip; its main "
             "branch (crack_main_branch_cells) the cells near the longest way through it from the tip, "
             "and the path the main-branch cells binned along that way. Initiation time = first crack-tip sample "
-            "(every 0.25 us) with an eroded cell at the tip. Peak speed = largest growth of the "
-            "crack-path length over at least 3 us (peak_speed_over_cR) and over at least 10 us "
-            "(peak_speed_smoothed_over_cR); peak_front_speed(_smoothed)_over_cR = the same on the crack "
-            "front along the final main branch (the farthest position along it eroded so far, from "
-            "each cell's erosion time), which counts a segment eroding ahead of the tip when it "
-            "erodes and not when it joins. Structured meshes snap the notch to grid lines "
+            "(every 0.25 us) with an eroded cell at the tip. Crack front = the farthest position "
+            "along the final main branch eroded so far (from each cell's erosion time); it counts a "
+            "segment eroding ahead of the tip when it erodes and not when it joins. "
+            "peak_speed_over_cR = its largest growth over at least speed_window_us = max(3 us, "
+            "h / (0.1 c_R)), h the mean main-branch cell size, the window over which one cell of "
+            "quantization is at most 0.1 c_R (peak_front_speed_resolved_over_cR); "
+            "peak_front_speed(_smoothed)_over_cR = the same over at least 3 us (10 us); "
+            "peak_length_speed(_smoothed)_over_cR = the growth of the length of the crack path "
+            "connected to the tip over at least 3 us (10 us), which jumps when a segment joins. "
+            "Structured meshes snap the notch to grid lines "
             "(notch_y_mm, notch_tip_x_mm); unstructured meshes come from "
             "examples/kalthoff/kalthoff_unstructured.geo.\n\n")
     f.write("| " + " | ".join(cols) + " |\n|" + "---|" * len(cols) + "\n")

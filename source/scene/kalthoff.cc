@@ -261,6 +261,11 @@ namespace fracas
         }
       return best;
     }
+
+    double resolved_window(const double window, const double h, const double c_R, const double resolution)
+    {
+      return std::max(window, h / (resolution * c_R));
+    }
   } // namespace kalthoff
 
   template <int dim>
@@ -300,6 +305,11 @@ namespace fracas
                         "Smoothed crack speed (peak_crack_speed_smoothed): the same growth "
                         "measure over at least this longer time (s); it averages out the jumps "
                         "of rows of cells that erode within one sample.");
+      prm.declare_entry("Speed resolution", "0.1", Patterns::Double(0.01, 1.),
+                        "Resolved front speed (peak_front_speed_resolved_over_cR): the front's "
+                        "growth over at least max(Speed window, h / (this * c_R)), h the mean "
+                        "main-branch cell size, so that one cell of quantization is at most this "
+                        "fraction of c_R.");
       prm.declare_entry("Rayleigh speed", "2803", Patterns::Double(0.),
                         "c_R (m/s) for the crack-speed ratio (reference: 2803 m/s).");
     }
@@ -318,6 +328,7 @@ namespace fracas
       speed_window = prm.get_double("Speed window");
       near_radius  = prm.get_double("Near fit radius");
       smooth_window = prm.get_double("Smoothing window");
+      speed_resolution = prm.get_double("Speed resolution");
       c_R          = prm.get_double("Rayleigh speed");
       require(c_R > 0, "Scene/Kalthoff/Rayleigh speed", "must be positive");
     }
@@ -470,6 +481,12 @@ namespace fracas
       const auto   front          = kalthoff::front_track(time_position);
       const double v_front        = kalthoff::peak_speed(front, speed_window);
       const double v_front_smooth = kalthoff::peak_speed(front, smooth_window);
+      double       h_main         = 0;
+      for (const unsigned int i : crack.main_index)
+        h_main += failed[i].h / crack.main_index.size();
+      const double resolved_window =
+        kalthoff::resolved_window(speed_window, h_main, c_R, speed_resolution);
+      const double v_front_resolved = kalthoff::peak_speed(front, resolved_window);
       const auto   near     = kalthoff::measure_crack(failed, tip, connection, near_radius);
       // Where the crack ends: on the boundary if its last bin lies within two cell sizes of it.
       double hmax = 0;
@@ -518,6 +535,9 @@ namespace fracas
       metrics.set("peak_crack_speed_smoothing_window", smooth_window);
       metrics.set("peak_front_speed_over_cR", v_front / c_R);
       metrics.set("peak_front_speed_smoothed_over_cR", v_front_smooth / c_R);
+      metrics.set("peak_front_speed_resolved_over_cR", v_front_resolved / c_R);
+      metrics.set("peak_front_speed_resolved_window", resolved_window);
+      metrics.set("peak_front_speed_resolution_over_cR", speed_resolution);
       metrics.set("rayleigh_speed", c_R);
       metrics.set("dissipated_energy", dissipated);
       metrics.set("wall_time", std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count());
@@ -530,7 +550,7 @@ namespace fracas
     std::string    mesh_file;
     double v0 = 16.5, t_ramp = 1e-7, end_time = 9e-5, sample_dt = 2.5e-7, connection = 2.5,
            fit_radius = 0.02, speed_window = 3e-6, near_radius = 0.01, smooth_window = 1e-5,
-           c_R = 2803;
+           speed_resolution = 0.1, c_R = 2803;
     std::chrono::steady_clock::time_point wall_start;
     mutable std::vector<kalthoff::TipSample> track;
     /** Rank 0: first sample time at which each eroded cell (by its centre) was seen eroded. */

@@ -233,4 +233,28 @@ BOOST_AUTO_TEST_CASE(crack_measurement_on_synthetic_cells)
   // 17 us adds nothing.
   BOOST_TEST(std::abs(peak_speed(f, 10e-6) - 2300.) < 1e-6);
   BOOST_TEST(std::abs(peak_speed(f, 1e-6) - 15e-3 / 2e-6) < 1e-6); // the nucleation jump, 10 -> 25 mm in 2 us
+
+  // Resolved window: a front running steadily at 0.9 c_R through 2 mm cells. Cell i erodes once
+  // the tip has passed its position i h, after a pseudo-random delay of up to one cell transit,
+  // and is seen at the next 0.25 us sample. Over 3 us the cell quantization reads above c_R;
+  // over the resolved window (h / (0.1 c_R) = 7.1 us) the reading is within the stated error
+  // (0.1 c_R from the cells, 2 samples of the time quantization) of the true speed.
+  {
+    const double cR = 2803, v = 0.9 * cR, h = 2e-3, dt_sample = 0.25e-6;
+    std::vector<std::pair<double, double>> quantized;
+    unsigned long long                     seed = 12345;
+    for (int i = 1; i < 40; ++i)
+      {
+        seed = (1103515245ULL * seed + 12345ULL) % (1ULL << 31);
+        const double delay = static_cast<double>(seed) / static_cast<double>(1ULL << 31) * h / v;
+        quantized.push_back({std::ceil((i * h / v + delay) / dt_sample) * dt_sample, i * h});
+      }
+    const auto   q = front_track(quantized);
+    const double w = resolved_window(3e-6, h, cR, 0.1);
+    BOOST_TEST(std::abs(w - h / (0.1 * cR)) < 1e-15);
+    BOOST_TEST(resolved_window(3e-6, 0.25e-3, cR, 0.1) == 3e-6); // fine cells keep the base window
+    BOOST_TEST(peak_speed(q, 3e-6) > cR);
+    BOOST_TEST(peak_speed(q, w) < cR);
+    BOOST_TEST(std::abs(peak_speed(q, w) - v) <= 0.1 * cR + 2 * dt_sample / w * v);
+  }
 }

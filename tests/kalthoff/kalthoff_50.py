@@ -37,6 +37,11 @@ check(65 <= m["crack_angle_initial_deg"] <= 75,
 check(m["crack_main_branch_cells"] == m["crack_cells"],
       "unbranched crack (%d of %d cells on the main branch)" % (m["crack_main_branch_cells"], m["crack_cells"]))
 check(0 < m["peak_crack_speed_over_cR"] < 1, "peak crack speed %.3f c_R below c_R" % m["peak_crack_speed_over_cR"])
+# The study's peak speed: the front over the resolved window (2 mm cells: h / (0.1 c_R) = 7.1 us).
+check(abs(m["peak_front_speed_resolved_window"] - 2e-3 / (0.1 * m["rayleigh_speed"])) < 1e-9,
+      "resolved speed window %.3g s = h / (0.1 c_R)" % m["peak_front_speed_resolved_window"])
+check(0 < m["peak_front_speed_resolved_over_cR"] < 1,
+      "resolved front speed %.3f c_R below c_R" % m["peak_front_speed_resolved_over_cR"])
 # Near-tip angle and smoothed speed are reported; pairs 10 us apart are a subset of pairs 3 us
 # apart, so the smoothed peak can never exceed the 3 us one.
 check(-1 <= m["crack_angle_near_deg"] <= 180, "near-tip angle reported (%.1f deg)" % m["crack_angle_near_deg"])

@@ -51,5 +51,10 @@ namespace fracas
     std::vector<TipSample> front_track(std::vector<std::pair<double, double>> time_position);
     /** Largest (length(t_j) - length(t_i)) / (t_j - t_i) over pairs at least window apart. */
     double peak_speed(const std::vector<TipSample> &track, double window);
+    /** The window over which a front made of cells of size h is read to within resolution * c_R:
+        max(window, h / (resolution * c_R)). The front is known only to within about one cell (a
+        cell erodes when the damage front has crossed it), so its growth over a time dt carries an
+        error of up to h / dt; over 3 us that is 0.24 c_R on 2 mm cells. */
+    double resolved_window(double window, double h, double c_R, double resolution);
   } // namespace kalthoff
 } // namespace fracas
