@@ -36,6 +36,44 @@ namespace fracas
 
   namespace kalthoff
   {
+    LineFit fit_line(const std::vector<FailedCell> &failed, const std::vector<unsigned int> &cells,
+                     const Point2 &tip, const double radius)
+    {
+      // Total-least-squares line through those cells within radius of the tip, oriented away from it.
+      LineFit fit;
+      double       sx = 0, sy = 0, n = 0;
+      for (const unsigned int i : cells)
+        if (std::hypot(failed[i].x - tip.x, failed[i].y - tip.y) <= radius)
+          {
+            sx += failed[i].x;
+            sy += failed[i].y;
+            ++n;
+          }
+      if (n >= 2)
+        {
+          const double mx = sx / n, my = sy / n;
+          double       cxx = 0, cxy = 0, cyy = 0;
+          for (const unsigned int i : cells)
+            if (std::hypot(failed[i].x - tip.x, failed[i].y - tip.y) <= radius)
+              {
+                const double dx = failed[i].x - mx, dy = failed[i].y - my;
+                cxx += dx * dx;
+                cxy += dx * dy;
+                cyy += dy * dy;
+              }
+          const double theta = 0.5 * std::atan2(2 * cxy, cxx - cyy); // principal axis
+          double       ex = std::cos(theta), ey = std::sin(theta);
+          if (ex * (mx - tip.x) + ey * (my - tip.y) < 0)
+            {
+              ex = -ex;
+              ey = -ey;
+            }
+          fit.angle_deg = std::atan2(ey, ex) * 180. / M_PI;
+          fit.cells     = static_cast<unsigned int>(n);
+        }
+      return fit;
+    }
+
     CrackPath measure_crack(const std::vector<FailedCell> &failed, const Point2 &tip,
                             const double connection, const double fit_radius)
     {
@@ -195,38 +233,10 @@ namespace fracas
       for (std::size_t i = 1; i < r.path.size(); ++i)
         r.length += std::hypot(r.path[i].x - r.path[i - 1].x, r.path[i].y - r.path[i - 1].y);
       r.end = r.path.back();
-      // Initial angle: total-least-squares line through the main-branch cells within fit_radius of
-      // the tip, oriented away from the tip.
-      double       sx = 0, sy = 0, n = 0;
-      for (const unsigned int i : main_cells)
-        if (std::hypot(failed[i].x - tip.x, failed[i].y - tip.y) <= fit_radius)
-          {
-            sx += failed[i].x;
-            sy += failed[i].y;
-            ++n;
-          }
-      if (n >= 2)
-        {
-          const double mx = sx / n, my = sy / n;
-          double       cxx = 0, cxy = 0, cyy = 0;
-          for (const unsigned int i : main_cells)
-            if (std::hypot(failed[i].x - tip.x, failed[i].y - tip.y) <= fit_radius)
-              {
-                const double dx = failed[i].x - mx, dy = failed[i].y - my;
-                cxx += dx * dx;
-                cxy += dx * dy;
-                cyy += dy * dy;
-              }
-          const double theta = 0.5 * std::atan2(2 * cxy, cxx - cyy); // principal axis
-          double       ex = std::cos(theta), ey = std::sin(theta);
-          if (ex * (mx - tip.x) + ey * (my - tip.y) < 0)
-            {
-              ex = -ex;
-              ey = -ey;
-            }
-          r.angle_initial_deg = std::atan2(ey, ex) * 180. / M_PI;
-          r.fit_cells         = static_cast<unsigned int>(n);
-        }
+      // Initial angle: the line fit of the main branch within fit_radius of the tip.
+      const LineFit fit   = fit_line(failed, main_cells, tip, fit_radius);
+      r.angle_initial_deg = fit.angle_deg;
+      r.fit_cells         = fit.cells;
       r.angle_chord_deg = std::atan2(r.end.y - tip.y, r.end.x - tip.x) * 180. / M_PI;
       return r;
     }
@@ -487,7 +497,7 @@ namespace fracas
       const double resolved_window =
         kalthoff::resolved_window(speed_window, h_main, c_R, speed_resolution);
       const double v_front_resolved = kalthoff::peak_speed(front, resolved_window);
-      const auto   near     = kalthoff::measure_crack(failed, tip, connection, near_radius);
+      const auto   near     = kalthoff::fit_line(failed, crack.main_index, tip, near_radius);
       // Where the crack ends: on the boundary if its last bin lies within two cell sizes of it.
       double hmax = 0;
       for (const auto &c : failed)
@@ -517,8 +527,8 @@ namespace fracas
       metrics.set("eroded_cells", static_cast<unsigned long>(failed.size()));
       metrics.set("crack_angle_initial_deg", crack.fit_cells >= 2 ? crack.angle_initial_deg : -1.);
       metrics.set("crack_angle_fit_cells", crack.fit_cells);
-      metrics.set("crack_angle_near_deg", near.fit_cells >= 2 ? near.angle_initial_deg : -1.);
-      metrics.set("crack_angle_near_fit_cells", near.fit_cells);
+      metrics.set("crack_angle_near_deg", near.cells >= 2 ? near.angle_deg : -1.);
+      metrics.set("crack_angle_near_fit_cells", near.cells);
       metrics.set("crack_angle_near_fit_radius", near_radius);
       metrics.set("crack_angle_chord_deg", crack.cells > 0 ? crack.angle_chord_deg : -1.);
       metrics.set("crack_end_x", crack.end.x);

@@ -234,6 +234,25 @@ BOOST_AUTO_TEST_CASE(crack_measurement_on_synthetic_cells)
   BOOST_TEST(std::abs(peak_speed(f, 10e-6) - 2300.) < 1e-6);
   BOOST_TEST(std::abs(peak_speed(f, 1e-6) - 15e-3 / 2e-6) < 1e-6); // the nucleation jump, 10 -> 25 mm in 2 us
 
+  // Line fit on its own (the near-tip angle): cells on a ray at 70 deg from the tip, one more far
+  // off it outside the radius; under two cells inside the radius, no fit.
+  {
+    const Point2            tip{0.05, 0.025};
+    std::vector<FailedCell> ray;
+    std::vector<unsigned int> all;
+    for (int k = 1; k <= 8; ++k)
+      {
+        ray.push_back({tip.x + k * 1e-3 * std::cos(70 * M_PI / 180), tip.y + k * 1e-3 * std::sin(70 * M_PI / 180), 1e-3});
+        all.push_back(k - 1);
+      }
+    ray.push_back({tip.x + 0.03, tip.y, 1e-3});
+    all.push_back(8);
+    const LineFit fit = fit_line(ray, all, tip, 0.01);
+    BOOST_TEST(fit.cells == 8U);
+    BOOST_TEST(std::abs(fit.angle_deg - 70.) < 1e-9);
+    BOOST_TEST(fit_line(ray, all, tip, 1.5e-3).cells == 0U); // one cell inside: no fit, count 0
+  }
+
   // Resolved window: a front running steadily at 0.9 c_R through 2 mm cells. Cell i erodes once
   // the tip has passed its position i h, after a pseudo-random delay of up to one cell transit,
   // and is seen at the next 0.25 us sample. Over 3 us the cell quantization reads above c_R;

@@ -30,6 +30,11 @@ namespace fracas
       std::vector<unsigned int> main_index;        // of those, the main-branch cells (indices into the input)
       std::vector<double>       main_position;     // their position along the spine (m)
     };
+    struct LineFit
+    {
+      double       angle_deg = 0; // from +x, oriented away from the tip
+      unsigned int cells     = 0; // cells in the fit (no fit below 2)
+    };
     struct TipSample
     {
       double      t = 0, x = 0, y = 0, length = 0;
@@ -44,6 +49,10 @@ namespace fracas
         size); the line fit and the chord use the main branch only. */
     CrackPath measure_crack(const std::vector<FailedCell> &failed, const Point2 &tip,
                             double connection, double fit_radius);
+    /** Total-least-squares line through the cells (indices into failed) within radius of the tip:
+        the initial angle of measure_crack, and the near-tip angle on its main branch. */
+    LineFit fit_line(const std::vector<FailedCell> &failed, const std::vector<unsigned int> &cells,
+                     const Point2 &tip, double radius);
     /** Crack front along the final main branch: from (erosion time, spine position) of its cells,
         the history of the farthest position eroded so far (a TipSample track whose length is that
         position, starting at (0, 0)). Unlike the length of the crack connected to the tip, it
