@@ -4,7 +4,9 @@ four-point beam per mesh, grouped by method and load step (the step study under 
 control, and the opening + IMPL-EX error control runs).
 
     /usr/bin/python3 scripts/four_point_bending_step_convergence.py --csv CSV --png PNG \\
-        --run "mesh,method,step_um,m:output_dir" [--run ...]
+        --run "mesh,method,step_um,m:output_dir" [--run ...] [--group medium,h0.8333,fine ...]
+
+mesh: coarse, medium, fine, extra_fine or h<element size in mm> (Mesh = custom).
 
 --csv: one row per run (scripts/four_point_bending_runs_table.py's columns, and from history.csv the
        sums of the positive and of the negative step increments of the dissipated energy, the
@@ -25,13 +27,19 @@ import csv
 import json
 import os
 import sys
+import textwrap
 
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import four_point_bending_runs_table as rt  # noqa: E402
 
-MESHES = ["coarse", "medium", "fine", "extra_fine"]
+SIZE_MM = {"coarse": 2.5, "medium": 1.25, "fine": 0.625, "extra_fine": 0.3125}
+
+
+def mesh_size(mesh):
+    """Element size (mm) of a named mesh, or of 'h<size in mm>' (Mesh = custom, e.g. h0.8333)."""
+    return SIZE_MM[mesh] if mesh in SIZE_MM else float(mesh[1:])
 
 
 def series(out, end_disp):
@@ -46,7 +54,7 @@ def series(out, end_disp):
 def extrapolated(rows):
     """Per mesh and method: zero-step dissipation, first order from the two smallest steps."""
     out = []
-    keys = sorted({(r["mesh"], r["method"]) for r in rows}, key=lambda k: (MESHES.index(k[0]), k[1]))
+    keys = sorted({(r["mesh"], r["method"]) for r in rows}, key=lambda k: (-mesh_size(k[0]), k[1]))
     for mesh, method in keys:
         rs = sorted([r for r in rows if r["mesh"] == mesh and r["method"] == method],
                     key=lambda r: -float(r["step_um"]))
@@ -76,10 +84,10 @@ def extrapolated(rows):
     return out
 
 
-def spreads(rows, label):
+def spreads(rows, label, groups=()):
     for col in ("peak_load_N", "dissipated_end_J"):
         v = {r["mesh"]: float(r[col]) for r in rows}
-        for group in (["coarse", "medium", "fine"], ["medium", "fine", "extra_fine"], ["medium", "fine"]):
+        for group in [["coarse", "medium", "fine"], ["medium", "fine", "extra_fine"], ["medium", "fine"]] + list(groups):
             if all(m in v for m in group):
                 x = [v[m] for m in group]
                 print("%s %s spread %s: %.1f %%" % (label, col, "/".join(group), 100. * (max(x) - min(x)) / min(x)))
@@ -89,32 +97,39 @@ def plot(a, png):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    meshes = [m for m in MESHES if any(s.split(",")[0] == m for s in a.run)]
+    meshes = sorted({s.split(",")[0] for s in a.run}, key=lambda m: -mesh_size(m))
     variants = []  # one colour per (method, step), in the order of --run
     for spec in a.run:
         v = tuple(spec.split(":", 1)[0].split(",")[1:3])
         if v not in variants:
             variants.append(v)
-    fig, axes = plt.subplots(2, len(meshes), figsize=(4.2 * len(meshes), 6.5), sharex=True, sharey="row",
-                             squeeze=False)
+    panels = ["all meshes"] if a.overlay else meshes
+    fig, axes = plt.subplots(2, len(panels), figsize=(9 if a.overlay else 4.2 * len(panels), 7 if a.overlay else 6.5),
+                             sharex=True, sharey="row", squeeze=False)
     for spec in a.run:
         label, out = spec.split(":", 1)
         mesh, method, step_um, m = label.split(",")
         d, P, D = series(out, a.end_displacement)
-        j = meshes.index(mesh)
-        kw = dict(color="C%d" % (variants.index((method, step_um)) % 10), lw=0.9,
-                  label="%s, %s um" % (a.labels.get(method, method), step_um))
+        if a.overlay:  # one colour per mesh
+            j = 0
+            kw = dict(color="C%d" % (meshes.index(mesh) % 10), lw=0.9,
+                      ls=["-", "--", ":", "-."][variants.index((method, step_um)) % 4],
+                      label="%s (%.4g mm), %s" % (mesh, mesh_size(mesh), a.labels.get(method, method)))
+        else:
+            j = meshes.index(mesh)
+            kw = dict(color="C%d" % (variants.index((method, step_um)) % 10), lw=0.9,
+                      label="%s, %s um" % (a.labels.get(method, method), step_um))
         axes[0, j].plot(d, P, **kw)
         axes[1, j].plot(d, D, **kw)
-    for j, mesh in enumerate(meshes):
-        axes[0, j].set_title("%s mesh" % mesh, fontsize=9)
+    for j, mesh in enumerate(panels):
+        axes[0, j].set_title(mesh if a.overlay else "%s mesh" % mesh, fontsize=9)
         axes[1, j].set_xlabel("load-point displacement (mm)")
         for i in range(2):
             axes[i, j].grid(alpha=0.3)
         axes[0, j].legend(fontsize=6, loc="upper right")
     axes[0, 0].set_ylabel("load P (N)")
     if a.title:
-        fig.suptitle(a.title, fontsize=8)
+        fig.suptitle("\n".join(textwrap.wrap(a.title, 120)), fontsize=8)
     axes[1, 0].set_ylabel("dissipated energy (J)")
     fig.tight_layout()
     fig.savefig(png, dpi=130)
@@ -127,6 +142,9 @@ def main():
     ap.add_argument("--csv", required=True)
     ap.add_argument("--png", default=None)
     ap.add_argument("--label", action="append", default=[], help="method=legend text")
+    ap.add_argument("--overlay", action="store_true", help="--png: every mesh in one panel, one colour per mesh, one line style per method")
+    ap.add_argument("--group", action="append", default=[],
+                    help="comma-separated meshes whose spread is also printed (e.g. medium,h0.8333,fine)")
     ap.add_argument("--title", default="", help="figure title (the command and commit that made it)")
     ap.add_argument("--localization", action="store_true",
                     help="add the crack's position (crack_x_mm: the most damaged cell) and the share of the "
@@ -171,7 +189,8 @@ def main():
     for r in rows + ext:
         print(", ".join("%s=%s" % kv for kv in r.items()))
     for key in sorted({(r["method"], r["step_um"]) for r in rows}):
-        spreads([r for r in rows if (r["method"], r["step_um"]) == key], "%s, %s um:" % key)
+        spreads([r for r in rows if (r["method"], r["step_um"]) == key], "%s, %s um:" % key,
+                [g.split(",") for g in a.group])
     for method in sorted({r["method"] for r in ext}):
         spreads([r for r in ext if r["method"] == method], "%s, extrapolated:" % method)
     if a.png:
