@@ -1,6 +1,6 @@
 #!/bin/bash
 # Four-point bending, session 15: the seed's staggered nonlocal share on meshes that resolve its
-# radius, and rescaling on the same meshes. Session 12's runs (bump, opening + IMPL-EX error control at tolerance 0.02,
+# radius, and rescaling and no regularization on the same meshes. Session 12's runs (bump, opening + IMPL-EX error control at tolerance 0.02,
 # spreader b = 0.505, 0.3125 um base steps) on coarse / medium / fine (R/h = 1.04 / 2.1 / 4.2)
 # redone, plus two custom meshes between and below them: h = 0.8333 mm (R/h = 3.1) and h = 0.5 mm
 # (R/h = 5.2). The extra fine mesh (0.3125 mm, R/h = 8.3) did not finish in over an hour in
@@ -8,7 +8,7 @@
 #   bash scripts/four_point_bending_session15.sh [build/fracas]     (OUT=output/fpb15 by default)
 #   ONLY="name ..." runs the named ones only; TABLES_ONLY=1 rebuilds the table.
 # About 1 h on one core (nonlocal 0.5 mm: about 35 min; nonlocal fine 6 min; the rest 1-10 min each).
-# Names: s* staggered nonlocal, i* rescaling (session 12's naming).
+# Names: s* staggered nonlocal, i* rescaling, n* no regularization (session 12's naming).
 # Writes results/four_point_bending_nonlocal_meshes.{csv,png}.
 set -e
 cd "$(dirname "$0")/.."
@@ -23,7 +23,7 @@ I="Scene/Four point bending/Imperfection depth fraction=0.01"
 H="Scene/Four point bending/Element size"
 # name:method:mesh:table name:element size (custom only)
 RUNS=""
-for m in si02:staggered_nonlocal i02:rescaling; do
+for m in si02:staggered_nonlocal i02:rescaling ni02:none; do
   IFS=: read -r p method <<< "$m"
   RUNS="$RUNS ${p}_coarse:$method:coarse:coarse: ${p}_medium:$method:medium:medium:
         ${p}_h0p8333:$method:custom:h0.8333:8.333333333e-4 ${p}_fine:$method:fine:fine: ${p}_h0p5:$method:custom:h0.5:5e-4"
@@ -44,5 +44,5 @@ T="bash scripts/four_point_bending_session15.sh, build of $(git rev-parse --shor
 /usr/bin/python3 scripts/four_point_bending_step_convergence.py --localization --opening-mm 0.1,0.12,0.15,0.2,0.3 \
   --csv results/four_point_bending_nonlocal_meshes.csv --png results/four_point_bending_nonlocal_meshes.png \
   --overlay --title "$T" --label "staggered_nonlocal_opening_error_0.02_imperfection=nonlocal (seed share)" \
-  --label "rescaling_opening_error_0.02_imperfection=rescaling" \
+  --label "rescaling_opening_error_0.02_imperfection=rescaling" --label "none_opening_error_0.02_imperfection=none" \
   --group medium,h0.8333,fine --group h0.8333,fine,h0.5 --group medium,h0.8333,fine,h0.5 "${runs[@]}"
