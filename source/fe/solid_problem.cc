@@ -124,8 +124,9 @@ namespace fracas
     if (request.enabled)
       {
         const QGauss<dim>                  gauss(2);
-        FEValues<dim>                      fv(fe, gauss, update_quadrature_points);
+        FEValues<dim>                      fv(fe, gauss, update_quadrature_points | update_JxW_values);
         std::vector<Point<dim>>            positions;
+        std::vector<double>                volumes; // integration volume of each point (JxW)
         std::vector<std::vector<double> *> states, trials;
         for (unsigned int ci = 0; ci < cells.size(); ++ci)
           {
@@ -133,12 +134,20 @@ namespace fracas
             for (unsigned int q = 0; q < n_q; ++q)
               {
                 Point<dim> x;
-                if (one_point)
+                double     v = 0.;
+                if (one_point) // the centroid, and the whole cell
                   for (unsigned int p = 0; p < gauss.size(); ++p)
-                    x += fv.quadrature_point(p) / double(gauss.size());
+                    {
+                      x += fv.quadrature_point(p) / double(gauss.size());
+                      v += fv.JxW(p);
+                    }
                 else
-                  x = fv.quadrature_point(q);
+                  {
+                    x = fv.quadrature_point(q);
+                    v = fv.JxW(q);
+                  }
                 positions.push_back(x);
+                volumes.push_back(v);
                 states.push_back(&cells[ci].points[q]->committed);
                 trials.push_back(&cells[ci].points[q]->state);
               }
@@ -150,7 +159,8 @@ namespace fracas
           "Material model/" + MaterialRegistry<dim>::subsection_name(base_material_name) + "/Nonlocal radius";
         try
           {
-            nonlocal = std::make_unique<NonlocalPointField<dim>>(comm, positions, states, request, trials);
+            nonlocal = std::make_unique<NonlocalPointField<dim>>(comm, positions, states, request, trials,
+                                                                 volumes);
           }
         catch (const std::length_error &e)
           {

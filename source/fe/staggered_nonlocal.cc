@@ -68,7 +68,8 @@ namespace fracas
 
   template <int dim>
   StaggeredNonlocal<dim>::StaggeredNonlocal(MPI_Comm comm, const std::vector<dealii::Point<dim>> &x,
-                                            const double R, const double gaussian_length)
+                                            const double R, const double gaussian_length,
+                                            const std::vector<double> &volumes)
     : comm(comm)
     , R(R)
     , gaussian_length(gaussian_length)
@@ -76,6 +77,8 @@ namespace fracas
   {
     if (!(R > 0.) || !std::isfinite(R))
       throw std::invalid_argument("the nonlocal radius must be positive and finite, got " + std::to_string(R));
+    if (!volumes.empty() && volumes.size() != x.size())
+      throw std::invalid_argument("StaggeredNonlocal: one volume per position expected");
     int rank = 0, n_ranks = 1;
     MPI_Comm_rank(comm, &rank);
     MPI_Comm_size(comm, &n_ranks);
@@ -120,30 +123,51 @@ namespace fracas
             ghost_positions.resize(ghost_positions.size() + recv_counts[r]);
           }
       }
+    // Volumes travel with the positions (one more double per point) when they are given. The
+    // request is the same on every rank; a rank without points has no volumes either way.
+    int any_weighted = volumes.empty() ? 0 : 1;
+    MPI_Allreduce(MPI_IN_PLACE, &any_weighted, 1, MPI_INT, MPI_MAX, comm);
+    if (any_weighted && volumes.empty() && n_local > 0)
+      throw std::invalid_argument("StaggeredNonlocal: volumes given on some ranks only");
+    const unsigned int stride = dim + (any_weighted ? 1 : 0);
+    std::vector<double> ghost_volumes;
     {
       std::vector<MPI_Request>         requests;
       std::vector<std::vector<double>> send_buffers(send_ranks.size());
-      std::vector<double>              recv_buffer(ghost_positions.size() * dim);
+      std::vector<double>              recv_buffer(ghost_positions.size() * stride);
       for (unsigned int k = 0; k < recv_ranks.size(); ++k)
         {
           requests.emplace_back();
-          MPI_Irecv(&recv_buffer[recv_offset[k] * dim], recv_count[k] * dim, MPI_DOUBLE,
+          MPI_Irecv(&recv_buffer[recv_offset[k] * stride], recv_count[k] * stride, MPI_DOUBLE,
                     recv_ranks[k], 4401, comm, &requests.back());
         }
       for (unsigned int k = 0; k < send_ranks.size(); ++k)
         {
           for (const unsigned int i : send_points[k])
-            for (int d = 0; d < dim; ++d)
-              send_buffers[k].push_back(x[i][d]);
+            {
+              for (int d = 0; d < dim; ++d)
+                send_buffers[k].push_back(x[i][d]);
+              if (any_weighted)
+                send_buffers[k].push_back(volumes[i]);
+            }
           requests.emplace_back();
           MPI_Isend(send_buffers[k].data(), send_buffers[k].size(), MPI_DOUBLE, send_ranks[k],
                     4401, comm, &requests.back());
         }
       MPI_Waitall(requests.size(), requests.data(), MPI_STATUSES_IGNORE);
+      if (any_weighted)
+        ghost_volumes.resize(ghost_positions.size());
       for (unsigned int g = 0; g < ghost_positions.size(); ++g)
-        for (int d = 0; d < dim; ++d)
-          ghost_positions[g][d] = recv_buffer[g * dim + d];
+        {
+          for (int d = 0; d < dim; ++d)
+            ghost_positions[g][d] = recv_buffer[g * stride + d];
+          if (any_weighted)
+            ghost_volumes[g] = recv_buffer[g * stride + dim];
+        }
     }
+    const auto volume = [&](const unsigned int j) {
+      return !any_weighted ? 1. : j < n_local ? volumes[j] : ghost_volumes[j - n_local];
+    };
 
     // ---- bins of size R over owned + ghost points ------------------------------------------
     const unsigned int n_all = n_local + ghost_positions.size();
@@ -255,9 +279,11 @@ namespace fracas
                 if (r >= R)
                   continue;
                 const double q = 1. - r * r / (R * R); // eq. 4.41, as damage::bell_weight
-                const double a = gaussian_length > 0. ?
-                                   std::exp(-r * r / (gaussian_length * gaussian_length)) :
-                                   q * q;
+                double a = gaussian_length > 0. ?
+                             std::exp(-r * r / (gaussian_length * gaussian_length)) :
+                             q * q;
+                if (any_weighted)
+                  a *= volume(j);
                 sum += a;
                 if (j == i)
                   w_self = a;
@@ -268,7 +294,7 @@ namespace fracas
                   }
               }
           }
-        // sum >= alpha(0) = 1: the point itself is always in its neighbourhood (eq. 4.43).
+        // sum >= alpha(0) V_I > 0: the point itself is always in its neighbourhood (eq. 4.43).
         self[i] = w_self / sum;
         for (unsigned int k = 0; k < idx.size(); ++k)
           {
@@ -430,8 +456,10 @@ namespace fracas
                                               const std::vector<dealii::Point<dim>> &positions,
                                               std::vector<std::vector<double> *> committed,
                                               const NonlocalRequest &request,
-                                              std::vector<std::vector<double> *> trial)
-    : nonlocal(comm, positions, request.radius, request.gaussian_length)
+                                              std::vector<std::vector<double> *> trial,
+                                              const std::vector<double> &volumes)
+    : nonlocal(comm, positions, request.radius, request.gaussian_length,
+               request.volume_weights ? volumes : std::vector<double>{})
     , committed(std::move(committed))
     , trial(std::move(trial))
     , request(request)

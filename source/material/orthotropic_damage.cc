@@ -144,6 +144,12 @@ namespace fracas
                       "R (m) of the bell kernel (seed eq. 4.41) of 'staggered nonlocal': the "
                       "softening strains of the quadrature points within R are averaged; must "
                       "be positive with that regularization.");
+    prm.declare_entry("Nonlocal volume weights", "false", Bool(),
+                      "'staggered nonlocal': false = the seed's weights alpha(r) over the "
+                      "quadrature points (eq. 4.42); true = alpha(r) times each point's "
+                      "integration volume (JxW), the quadrature of the averaging integral "
+                      "(eqs. 4.39-4.40). The two agree on a uniform mesh; on a graded one the "
+                      "seed's form weighs the finer cells more per unit area. Not in the seed.");
     prm.declare_entry("Over-nonlocal factor", "1", Double(),
                       "m of the over-nonlocal mixture (Vermeer & Brinkgreve 1994; Jirasek & "
                       "Rolshoven 2003) for 'staggered nonlocal': the law is driven by ]k_s[ = "
@@ -306,7 +312,8 @@ namespace fracas
               "must be positive with rescaling");
     // Checked in nonlocal_request(), i.e. when a mesh asks for the operator: a material point
     // alone (unit tests) may run the nonlocal hook without a radius.
-    nonlocal_radius = prm.get_double("Nonlocal radius");
+    nonlocal_radius         = prm.get_double("Nonlocal radius");
+    nonlocal_volume_weights = prm.get_bool("Nonlocal volume weights");
     p.over_nonlocal_factor = prm.get_double("Over-nonlocal factor");
     require(std::isfinite(p.over_nonlocal_factor) && p.over_nonlocal_factor >= 1. &&
               p.over_nonlocal_factor <= 10.,
@@ -435,6 +442,7 @@ namespace fracas
             "must be positive with Regularization = staggered nonlocal");
     r.enabled     = true;
     r.radius      = nonlocal_radius;
+    r.volume_weights = nonlocal_volume_weights;
     r.field       = {S::softening, S::softening + 1, S::softening + 2};
     r.self_weight = S::nonlocal_self_weight;
     r.share       = S::nonlocal_neighbour_share;

@@ -269,3 +269,85 @@ BOOST_AUTO_TEST_CASE(point_field_refresh_averages_the_trial_values)
   fracas::NonlocalPointField<2> no_trial(MPI_COMM_WORLD, x, c, request);
   BOOST_CHECK_THROW(no_trial.refresh(), std::logic_error);
 }
+
+namespace
+{
+  /** Centres and areas of the owned cells (or all) of [0,2]x[0,1], 40 x 10 cells graded in x
+      (x -> 2 (x/2)^2: cells 0.0025 wide at x = 0, 0.0975 at x = 2). */
+  void graded_cells(MPI_Comm comm, const bool owned_only, std::vector<Point<2>> &x, std::vector<double> &v)
+  {
+    Triangulation<2> serial;
+    GridGenerator::subdivided_hyper_rectangle(serial, {40, 10}, Point<2>(0, 0), Point<2>(2, 1));
+    GridTools::transform([](const Point<2> &p) { return Point<2>(2. * (p[0] / 2.) * (p[0] / 2.), p[1]); }, serial);
+    parallel::distributed::Triangulation<2> tria(comm);
+    tria.copy_triangulation(serial);
+    FE_Q<2>     fe(1);
+    QGauss<2>   q(1);
+    FEValues<2> fv(fe, q, update_quadrature_points | update_JxW_values);
+    x.clear();
+    v.clear();
+    for (const auto &cell : tria.active_cell_iterators())
+      if (!owned_only || cell->is_locally_owned())
+        {
+          fv.reinit(cell);
+          x.push_back(fv.quadrature_point(0));
+          v.push_back(fv.JxW(0));
+        }
+  }
+} // namespace
+
+BOOST_AUTO_TEST_CASE(volume_weights_on_a_graded_mesh)
+{
+  // 'Nonlocal volume weights' (not in the seed): alpha*_IJ = alpha(r_IJ) V_J / sum_K alpha(r_IK) V_K.
+  std::vector<Point<2>> x, all;
+  std::vector<double>   v, v_all;
+  graded_cells(MPI_COMM_WORLD, true, x, v);
+  graded_cells(MPI_COMM_SELF, false, all, v_all);
+  const double                       Rg = 0.35;
+  const fracas::StaggeredNonlocal<2> seed(MPI_COMM_WORLD, x, Rg);
+  const fracas::StaggeredNonlocal<2> weighted(MPI_COMM_WORLD, x, Rg, 0., v);
+  // Weights: brute force over all cells (volumes of ghosts exchanged with 2 ranks).
+  std::vector<unsigned int> idx;
+  std::vector<double>       w;
+  double                    worst_weight = 0.;
+  for (unsigned int i = 0; i < weighted.n_owned(); ++i)
+    {
+      double total = 0.;
+      for (unsigned int j = 0; j < all.size(); ++j)
+        if (x[i].distance(all[j]) < Rg)
+          total += fracas::damage::bell_weight(x[i].distance(all[j]), Rg) * v_all[j];
+      worst_weight = std::max(worst_weight, std::abs(weighted.self_weight(i) - v[i] / total));
+      weighted.neighbours(i, idx, w);
+      double sum = weighted.self_weight(i);
+      for (const double a : w)
+        sum += a;
+      BOOST_TEST(std::abs(sum - 1.) < 1e-12);
+    }
+  BOOST_TEST(Utilities::MPI::max(worst_weight, MPI_COMM_WORLD) < 1e-12);
+  // A linear field at the interior points, whose continuum average (eq. 4.39) is the field
+  // itself: the seed's weights are biased towards the finer cells (the side of smaller x), the
+  // volume weights are the quadrature of the integral and nearly exact.
+  std::vector<double> f;
+  for (const auto &p : x)
+    f.push_back(p[0]);
+  const auto a_seed = seed.average(f, 1), a_weighted = weighted.average(f, 1);
+  double     e_seed = 0., e_weighted = 0.;
+  for (unsigned int i = 0; i < x.size(); ++i)
+    if (std::min({x[i][0], 2. - x[i][0], x[i][1], 1. - x[i][1]}) > Rg)
+      {
+        e_seed     = std::max(e_seed, std::abs(a_seed[i] - f[i]));
+        e_weighted = std::max(e_weighted, std::abs(a_weighted[i] - f[i]));
+      }
+  e_seed     = Utilities::MPI::max(e_seed, MPI_COMM_WORLD);
+  e_weighted = Utilities::MPI::max(e_weighted, MPI_COMM_WORLD);
+  BOOST_TEST_MESSAGE("linear field, interior: seed weights error " << e_seed << ", volume weights " << e_weighted);
+  BOOST_TEST(e_seed > 0.01);             // a visible bias, above 3 % of R (measured 0.023)
+  BOOST_TEST(e_weighted < 0.1 * e_seed); // the quadrature error only (measured 3e-4)
+  // Uniform volumes give the seed's weights exactly.
+  const std::vector<double>          ones(x.size(), 0.25);
+  const fracas::StaggeredNonlocal<2> uniform(MPI_COMM_WORLD, x, Rg, 0., ones);
+  double                             worst_uniform = 0.;
+  for (unsigned int i = 0; i < x.size(); ++i)
+    worst_uniform = std::max(worst_uniform, std::abs(uniform.self_weight(i) - seed.self_weight(i)));
+  BOOST_TEST(Utilities::MPI::max(worst_uniform, MPI_COMM_WORLD) < 1e-14);
+}

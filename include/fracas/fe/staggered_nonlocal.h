@@ -7,7 +7,9 @@
 // For a point I with neighbourhood N(I) = {J : |x_I - x_J| < R} (I itself included, eq. 4.43):
 //   alpha*_IJ = alpha(r_IJ) / sum_{K in N(I)} alpha(r_IK),   alpha: bell kernel (eq. 4.41), or
 // optionally a Gaussian exp(-r^2 / l^2) cut off at R (whose weight matrix is positive definite)
-// normalized over the points that exist (eq. 4.42), which handles boundaries, and
+// normalized over the points that exist (eq. 4.42), which handles boundaries; optionally (not
+// in the seed) alpha(r_IJ) V_J / sum_K alpha(r_IK) V_K with the points' integration volumes V
+// (the quadrature of eq. 4.40's integral, which the seed's form is on a uniform mesh), and
 //   <f>_I = alpha*_II f_I(current) + sum_{J != I} alpha*_IJ  _n f_J        (eqs. 4.44-4.45)
 // with the neighbours' values from the last converged step. The operator computes the
 // self weight alpha*_II and the share sum_{J != I} alpha*_IJ _n f_J; the point's own current
@@ -40,9 +42,11 @@ namespace fracas
   class StaggeredNonlocal
   {
   public:
-    /** positions: the locally owned points (each rank its own). Collective over comm. */
+    /** positions: the locally owned points (each rank its own). volumes: empty (the seed's
+        weights, eq. 4.42), or one integration volume per owned point (weights alpha V_J).
+        Collective over comm. */
     StaggeredNonlocal(MPI_Comm comm, const std::vector<dealii::Point<dim>> &positions, double R,
-                      double gaussian_length = 0.);
+                      double gaussian_length = 0., const std::vector<double> &volumes = {});
 
     unsigned int n_owned() const { return n_local; }
     unsigned int n_ghosts() const { return ghost_positions.size(); }
@@ -104,9 +108,11 @@ namespace fracas
   class NonlocalPointField
   {
   public:
+    /** volumes: the points' integration volumes, used when request.volume_weights. */
     NonlocalPointField(MPI_Comm comm, const std::vector<dealii::Point<dim>> &positions,
                        std::vector<std::vector<double> *> committed, const NonlocalRequest &request,
-                       std::vector<std::vector<double> *> trial = {});
+                       std::vector<std::vector<double> *> trial = {},
+                       const std::vector<double> &volumes = {});
     void                          update();
     /** One more pass of the operator within a step (the quasi-static integrator's 'Nonlocal
         iterations', not in the seed): the shares are recomputed from the points' *trial*

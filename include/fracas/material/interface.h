@@ -54,6 +54,10 @@ namespace fracas
     /** 0: the bell kernel of eq. 4.41. > 0: a Gaussian exp(-r^2 / l^2) with this l, cut off at
         R (positive definite weights; the bell kernel's are not, see nonlocal_strain_increment.h). */
     double gaussian_length = 0.;
+    /** false: the seed's discrete weights alpha(r_IJ) over the quadrature points (eq. 4.42).
+        true: alpha(r_IJ) V_J, V_J the point's integration volume (JxW), the quadrature of the
+        integral of eqs. 4.39-4.40; the two agree on a uniform mesh. Not in the seed. */
+    bool volume_weights = false;
   };
 
   template <int dim>

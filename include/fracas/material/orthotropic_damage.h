@@ -48,6 +48,7 @@ namespace fracas
   private:
     damage::OrthotropicDamageParameters             parameters;
     double                                          nonlocal_radius = 0.;
+    bool                                            nonlocal_volume_weights = false;
     std::string                                     elastic_constants_provenance = "typed";
     std::unique_ptr<damage::OrthotropicDamageModel> engine;
   };
