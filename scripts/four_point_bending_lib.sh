@@ -13,3 +13,10 @@ study() {
   /usr/bin/python3 scripts/four_point_bending.py --fracas "$FRACAS" --plates hinged --meshes "$meshes" \
     --methods "$methods" --step-mm "$step" --out "$OUT/$out" --results "$OUT/$out/results" "$@"
 }
+# The settings of sessions 12 and 15: the loading plates hang from a spreader with its pivot at
+# b = 0.505 (an imperfection of the rig), opening + IMPL-EX error control, and the 1 % bump.
+Q="Time integrator/Quasi-static newton/"
+SP="--plates spreader --spreader-pivot 0.505"
+OC=(--set "${Q}Control=opening" --set "${Q}Opening probes=opening_left, opening_right" --set "${Q}Opening end=1e-3"
+    --set "${Q}Minimum step=1e-7")
+I="Scene/Four point bending/Imperfection depth fraction=0.01"

@@ -21,11 +21,7 @@ cd "$(dirname "$0")/.."
 FRACAS=${1:-build/fracas}
 OUT=${OUT:-output/fpb12}
 source scripts/four_point_bending_lib.sh
-SP="--plates spreader --spreader-pivot 0.505"
-Q="Time integrator/Quasi-static newton/"
-OC=(--set "${Q}Control=opening" --set "${Q}Opening probes=opening_left, opening_right" --set "${Q}Opening end=1e-3"
-    --set "${Q}Minimum step=1e-7")
-I="Scene/Four point bending/Imperfection depth fraction=0.01"
+# SP (spreader), Q, OC (opening + error control) and I (the bump): scripts/four_point_bending_lib.sh
 # name:method:tolerance:mesh:imperfection(1/0)
 RUNS=""
 for mesh in coarse medium fine; do

@@ -15,11 +15,8 @@ cd "$(dirname "$0")/.."
 FRACAS=${1:-build/fracas}
 OUT=${OUT:-output/fpb15}
 source scripts/four_point_bending_lib.sh
-SP="--plates spreader --spreader-pivot 0.505"
-Q="Time integrator/Quasi-static newton/"
-OC=(--set "${Q}Control=opening" --set "${Q}Opening probes=opening_left, opening_right" --set "${Q}Opening end=1e-3"
-    --set "${Q}Minimum step=1e-7" --set "${Q}IMPL-EX error tolerance=0.02")
-I="Scene/Four point bending/Imperfection depth fraction=0.01"
+# SP (spreader), Q, OC (opening + error control) and I (the bump): scripts/four_point_bending_lib.sh
+OC+=(--set "${Q}IMPL-EX error tolerance=0.02")
 H="Scene/Four point bending/Element size"
 # name:method:mesh:table name:element size (custom only)
 RUNS=""
