@@ -440,12 +440,12 @@ namespace fracas
       return r;
     require(nonlocal_radius > 0., path + "Nonlocal radius",
             "must be positive with Regularization = staggered nonlocal");
-    r.enabled     = true;
-    r.radius      = nonlocal_radius;
+    r.enabled        = true;
+    r.radius         = nonlocal_radius;
     r.volume_weights = nonlocal_volume_weights;
-    r.field       = {S::softening, S::softening + 1, S::softening + 2};
-    r.self_weight = S::nonlocal_self_weight;
-    r.share       = S::nonlocal_neighbour_share;
+    r.field          = {S::softening, S::softening + 1, S::softening + 2};
+    r.self_weight    = S::nonlocal_self_weight;
+    r.share          = S::nonlocal_neighbour_share;
     return r;
   }
 

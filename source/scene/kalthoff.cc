@@ -100,8 +100,9 @@ namespace fracas
             in[i] = 1;
             queue.push_back(i);
           }
-      // Calls visit(j, distance) for every failed cell j closer to c than connection * max(h).
-      const auto for_each_neighbour = [&](const FailedCell &c, const auto &visit) {
+      // Calls visit(j, distance) for every failed cell j in the 3 x 3 bins around c (every cell
+      // within 'reach' of c is there).
+      const auto for_each_in_bins = [&](const FailedCell &c, const auto &visit) {
         const auto kk = key(c.x, c.y);
         for (long di = -1; di <= 1; ++di)
           for (long dj = -1; dj <= 1; ++dj)
@@ -110,12 +111,15 @@ namespace fracas
               if (it == grid.end())
                 continue;
               for (const unsigned int j : it->second)
-                {
-                  const double d = std::hypot(failed[j].x - c.x, failed[j].y - c.y);
-                  if (d <= connection * std::max(c.h, failed[j].h))
-                    visit(j, d);
-                }
+                visit(j, std::hypot(failed[j].x - c.x, failed[j].y - c.y));
             }
+      };
+      // The crack's neighbour relation: failed cells closer to c than connection * max(h).
+      const auto for_each_neighbour = [&](const FailedCell &c, const auto &visit) {
+        for_each_in_bins(c, [&](const unsigned int j, const double d) {
+          if (d <= connection * std::max(c.h, failed[j].h))
+            visit(j, d);
+        });
       };
       const std::size_t n_seeds = queue.size(); // the cells next to the tip
       for (std::size_t k = 0; k < queue.size(); ++k)
@@ -182,29 +186,14 @@ namespace fracas
       std::vector<double>      best(nc, std::numeric_limits<double>::infinity());
       std::vector<std::size_t> nearest(nc, 0);
       for (const std::size_t q : spine)
-        {
-          const auto &sc = failed[queue[q]];
-          const auto  kk = key(sc.x, sc.y);
-          for (long di = -1; di <= 1; ++di)
-            for (long dj = -1; dj <= 1; ++dj)
-              {
-                const auto it = grid.find({kk.first + di, kk.second + dj});
-                if (it == grid.end())
-                  continue;
-                for (const unsigned int j : it->second)
-                  {
-                    const long lj = local[j];
-                    if (lj < 0)
-                      continue;
-                    const double d = std::hypot(sc.x - failed[j].x, sc.y - failed[j].y);
-                    if (d < best[lj])
-                      {
-                        best[lj]    = d;
-                        nearest[lj] = q;
-                      }
-                  }
-              }
-        }
+        for_each_in_bins(failed[queue[q]], [&](const unsigned int j, const double d) {
+          const long lj = local[j];
+          if (lj >= 0 && d < best[lj])
+            {
+              best[lj]    = d;
+              nearest[lj] = q;
+            }
+        });
       std::vector<unsigned int> &main_cells = r.main_index;
       std::vector<double>       &position   = r.main_position; // geodesic distance of the nearest spine cell
       for (std::size_t k = 0; k < nc; ++k)
