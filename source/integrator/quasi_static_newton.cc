@@ -26,7 +26,7 @@
 // again. Below the Minimum step the run stops with NumericalFailure (exit 3) after writing the
 // last converged state (history row and VTU frame).
 //
-// Linear solvers (Trilinos): direct (Amesos KLU) or CG / GMRES preconditioned with ML algebraic
+// Linear solvers (Trilinos): direct (Amesos KLU, or MUMPS) or CG / GMRES preconditioned with ML algebraic
 // multigrid (elasticity near-null space from the constant modes); iterations per solve are
 // counted in history.csv and summary.json.
 #include <deal.II/base/conditional_ostream.h>
@@ -50,6 +50,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 namespace fracas
@@ -95,6 +96,12 @@ namespace fracas
       prm.declare_entry("Linear solver", "direct", Patterns::Selection("direct|cg|gmres"),
                         "direct: Trilinos Amesos KLU; cg (symmetric tangents, e.g. secant) or "
                         "gmres: Krylov with ML algebraic multigrid.");
+      prm.declare_entry("Direct solver package", "klu", Patterns::Selection("klu|mumps"),
+                        "Linear solver = direct: the Amesos package. klu (the default): KLU, "
+                        "the matrix gathered on one rank; the factorization is the same on any "
+                        "number of ranks. mumps: the multifrontal MUMPS (BLAS-3 fronts, "
+                        "distributed over the ranks): the same solution to round-off, much "
+                        "faster on the large meshes (benchmarks/direct_solvers.sh).");
       prm.declare_entry("Linear tolerance", "1e-10", Patterns::Double(0.),
                         "Krylov solvers: relative residual reduction.");
       prm.declare_entry("Maximum linear iterations", "2000", Patterns::Integer(1),
@@ -166,6 +173,7 @@ namespace fracas
       line_search     = prm.get_integer("Line search steps");
       extrapolate     = prm.get_bool("Extrapolate predictor");
       solver_name     = prm.get("Linear solver");
+      direct_package  = prm.get("Direct solver package") == "mumps" ? "Amesos_Mumps" : "Amesos_Klu";
       linear_tol      = prm.get_double("Linear tolerance");
       max_linear      = prm.get_integer("Maximum linear iterations");
       eroded_stiffness = prm.get_double("Eroded cell stiffness");
@@ -271,6 +279,7 @@ namespace fracas
     long              max_attempts = 100000;
     bool              extrapolate  = true, verbose = false;
     std::string       solver_name  = "direct";
+    std::string       direct_package = "Amesos_Klu";
   };
 
   namespace
@@ -357,8 +366,19 @@ namespace fracas
       reference = std::max(std::sqrt(rc), f_ext.l2_norm());
       return r.l2_norm();
     };
+    // The factorization (direct) or the AMG hierarchy (Krylov) of K, kept until K is assembled
+    // again: opening control solves twice with the same K in a step (and Newton's later
+    // iterations reuse it until the line search reassembles), so the second solve is a
+    // back-substitution. The solution is the same bit for bit as with a fresh factorization.
+    bool                                            factorization_current = false;
+    unsigned long                                   factorizations        = 0;
+    std::unique_ptr<TrilinosWrappers::SolverDirect> direct;
+    SolverControl                                   direct_control(1, 0);
+    TrilinosWrappers::PreconditionAMG               amg;
     const auto evaluate = [&](const VectorType &x, const double t, const double dt, const bool matrix) {
       TimerOutput::Scope s(timer, matrix ? "assemble tangent" : "residual");
+      if (matrix)
+        factorization_current = false;
       u_g = x;
       return P.assemble_implicit(u_g, u_old_g, f_int, matrix ? &K : nullptr, t, dt, eroded_stiffness);
     };
@@ -394,21 +414,30 @@ namespace fracas
       du = 0.;
       if (solver_name == "direct")
         {
-          SolverControl                                control(1, 0);
-          TrilinosWrappers::SolverDirect::AdditionalData data(false, "Amesos_Klu");
-          TrilinosWrappers::SolverDirect               direct(control, data);
-          direct.solve(K, du, r);
+          if (!factorization_current)
+            {
+              direct = std::make_unique<TrilinosWrappers::SolverDirect>(
+                direct_control, TrilinosWrappers::SolverDirect::AdditionalData(false, direct_package));
+              direct->initialize(K);
+              factorization_current = true;
+              ++factorizations;
+            }
+          direct->solve(du, r);
           P.implicit_constraints.distribute(du);
           return 1;
         }
-      TrilinosWrappers::PreconditionAMG                 amg;
-      TrilinosWrappers::PreconditionAMG::AdditionalData data;
-      data.elliptic              = true;
-      data.higher_order_elements = false;
-      data.smoother_sweeps       = 2;
-      data.aggregation_threshold = 0.02;
-      data.constant_modes        = constant_modes;
-      amg.initialize(K, data);
+      if (!factorization_current)
+        {
+          TrilinosWrappers::PreconditionAMG::AdditionalData data;
+          data.elliptic              = true;
+          data.higher_order_elements = false;
+          data.smoother_sweeps       = 2;
+          data.aggregation_threshold = 0.02;
+          data.constant_modes        = constant_modes;
+          amg.initialize(K, data);
+          factorization_current = true;
+          ++factorizations;
+        }
       SolverControl control(max_linear, linear_tol * r.l2_norm());
       if (solver_name == "cg")
         {
@@ -787,6 +816,11 @@ namespace fracas
 
     summary.set("integrator", "quasi-static newton");
     summary.set("linear_solver", solver_name);
+    if (solver_name == "direct")
+      summary.set("direct_solver_package", direct_package);
+    // Direct: numeric factorizations; Krylov: AMG set-ups. Fewer than linear_solves where
+    // solves share a matrix (opening control: two per step).
+    summary.set("linear_factorizations", factorizations);
     summary.set("steps", n_steps);
     summary.set("newton_iterations", newton_total);
     summary.set("linear_iterations", linear_total);
