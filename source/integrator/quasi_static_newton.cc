@@ -101,7 +101,7 @@ namespace fracas
                         "the matrix gathered on one rank; the factorization is the same on any "
                         "number of ranks. mumps: the multifrontal MUMPS (BLAS-3 fronts, "
                         "distributed over the ranks): the same solution to round-off, much "
-                        "faster on the large meshes (benchmarks/direct_solvers.sh).");
+                        "faster on some meshes (benchmarks/quasi_static_linear_solvers.sh).");
       prm.declare_entry("Linear tolerance", "1e-10", Patterns::Double(0.),
                         "Krylov solvers: relative residual reduction.");
       prm.declare_entry("Maximum linear iterations", "2000", Patterns::Integer(1),
@@ -426,6 +426,11 @@ namespace fracas
           P.implicit_constraints.distribute(du);
           return 1;
         }
+      // A zero right-hand side (opening control's first solve from a state at rest) has the
+      // solution du = 0; AztecOO would report it as a breakdown.
+      const double r_norm = r.l2_norm();
+      if (r_norm == 0.)
+        return 0;
       if (!factorization_current)
         {
           TrilinosWrappers::PreconditionAMG::AdditionalData data;
@@ -438,7 +443,7 @@ namespace fracas
           factorization_current = true;
           ++factorizations;
         }
-      SolverControl control(max_linear, linear_tol * r.l2_norm());
+      SolverControl control(max_linear, linear_tol * r_norm);
       if (solver_name == "cg")
         {
           TrilinosWrappers::SolverCG cg(control);

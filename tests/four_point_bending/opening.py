@@ -10,6 +10,7 @@ factor of the plate displacement is solved for in each step (two linear solves).
    factor 1 (0.5 mm).
 2. The fibre-cement beam of the prm (no snap-back on this mesh): the same peak as under plate
    control (implex.py reference 417.72 N; with eq. 4.30 417.54 N) within 1 %, to 0.5 mm.
+   Its two solves per step share one factorization; MUMPS and CG + AMG give the same history.
 3. Opening control needs IMPL-EX and existing probes: exit 2 with the parameter named."""
 import math
 import os
@@ -67,6 +68,22 @@ if rc == 0:
     check(abs(P[i] / 417.717 - 1) < 0.01, "peak %.2f N within 1 %% of plate control (417.72 N)" % P[i])
     check(abs(d[-1] - 0.5) < 1e-9, "reached 0.5 mm")
     check(summary(out)["energy_balance_error_max"] < 1e-9, "energy balance %.1e" % summary(out)["energy_balance_error_max"])
+
+    # The two solves of a step share K: one factorization per step. The other linear solvers on
+    # the same run: MUMPS and CG + AMG (whose first solve, from the state at rest, has a zero
+    # right-hand side: it used to stop as an AztecOO breakdown) give the same load history.
+    s = summary(out)
+    check(s["linear_solves"] == 2 * s["steps"] and s["linear_factorizations"] == s["steps"],
+          "one factorization per step (%d solves, %d factorizations, %d steps)"
+          % (s["linear_solves"], s["linear_factorizations"], s["steps"]))
+    for name, extra in (("mumps", [QN + "Direct solver package=mumps"]), ("cg", [QN + "Linear solver=cg"])):
+        rc2, so2, se2, out2 = run(prm, OPEN + extra, out=os.path.join(SCRATCH, "coarse_opening_" + name))
+        check(rc2 == 0, "%s: runs to the end (rc=%d) %s" % (name, rc2, se2[-300:]))
+        if rc2 == 0:
+            P2 = [-x * B for x in history(out2)[1]["reaction_load_y"]]
+            diff = max(abs(a - b) for a, b in zip(P, P2)) / max(P) if len(P2) == len(P) else float("inf")
+            print("%s: %d steps, largest load difference from KLU %.2e of the peak" % (name, len(P2) - 1, diff))
+            check(diff < 1e-7, "%s: the same load history as KLU (%.2e)" % (name, diff))
 
 rc, so, se, out = run(prm, OPEN + ["Material model/Orthotropic damage/Stress integration=implicit"],
                       out=os.path.join(SCRATCH, "opening_implicit"))
