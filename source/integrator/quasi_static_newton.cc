@@ -100,8 +100,9 @@ namespace fracas
                         "Linear solver = direct: the Amesos package. klu (the default): KLU, "
                         "the matrix gathered on one rank; the factorization is the same on any "
                         "number of ranks. mumps: the multifrontal MUMPS (BLAS-3 fronts, "
-                        "distributed over the ranks): the same solution to round-off, much "
-                        "faster on some meshes (benchmarks/quasi_static_linear_solvers.sh).");
+                        "distributed over the ranks): the same solution to round-off; on the "
+                        "four-point beam (9k and 35k dofs) no faster than KLU "
+                        "(benchmarks/quasi_static_linear_solvers.sh).");
       prm.declare_entry("Linear tolerance", "1e-10", Patterns::Double(0.),
                         "Krylov solvers: relative residual reduction.");
       prm.declare_entry("Maximum linear iterations", "2000", Patterns::Integer(1),
