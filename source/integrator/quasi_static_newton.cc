@@ -26,9 +26,10 @@
 // again. Below the Minimum step the run stops with NumericalFailure (exit 3) after writing the
 // last converged state (history row and VTU frame).
 //
-// Linear solvers (Trilinos): direct (Amesos KLU, or MUMPS) or CG / GMRES preconditioned with ML algebraic
-// multigrid (elasticity near-null space from the constant modes); iterations per solve are
-// counted in history.csv and summary.json.
+// Linear solvers (Trilinos): direct (Amesos KLU, or MUMPS) or CG / GMRES preconditioned with ML
+// algebraic multigrid (elasticity near-null space from the constant modes); iterations per solve
+// are counted in history.csv and summary.json. A factorization (or AMG hierarchy) serves every
+// solve until the matrix is assembled again.
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/timer.h>
 #include <deal.II/base/utilities.h>
@@ -368,9 +369,9 @@ namespace fracas
       return r.l2_norm();
     };
     // The factorization (direct) or the AMG hierarchy (Krylov) of K, kept until K is assembled
-    // again: opening control solves twice with the same K in a step (and Newton's later
-    // iterations reuse it until the line search reassembles), so the second solve is a
-    // back-substitution. The solution is the same bit for bit as with a fresh factorization.
+    // again: opening control solves twice with the same K in a step (three times where the
+    // interpolated state needs a Newton correction), so only the first solve factorizes. The
+    // solution is the same bit for bit as with a fresh factorization.
     bool                                            factorization_current = false;
     unsigned long                                   factorizations        = 0;
     std::unique_ptr<TrilinosWrappers::SolverDirect> direct;
