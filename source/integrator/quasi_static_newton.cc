@@ -459,6 +459,16 @@ namespace fracas
       P.implicit_constraints.distribute(du);
       return control.last_step();
     };
+    // The run's counters in summary.json, also where it stops with exit 3.
+    const auto set_counters = [&]() {
+      summary.set("integrator", "quasi-static newton");
+      summary.set("steps", n_steps);
+      summary.set("newton_iterations", newton_total);
+      summary.set("linear_iterations", linear_total);
+      summary.set("linear_solves", solves);
+      summary.set("linear_factorizations", factorizations);
+      summary.set("cutbacks", cutbacks_total);
+    };
 
     // Initial state: zero displacement, committed; history row 0.
     double W_ext = 0, energy_error = 0, max_energy_error = 0;
@@ -519,8 +529,12 @@ namespace fracas
     while (t < end_time * (1. - 1e-12))
       {
         if (++attempts > static_cast<unsigned long>(max_attempts))
-          throw NumericalFailure("quasi-static newton: more than 'Maximum steps' load-step attempts",
-                                 n_steps, t);
+          {
+            set_counters();
+            summary.set("end_time_reached", t);
+            throw NumericalFailure("quasi-static newton: more than 'Maximum steps' load-step attempts",
+                                   n_steps, t);
+          }
         const double t_new = std::min(end_time, t + dt);
         const double h     = t_new - t;
         // Staggered nonlocal pre-pass: once per load step, from the converged neighbours.
@@ -721,11 +735,7 @@ namespace fracas
                 u_old_g = u_conv;
                 totals  = evaluate(u_conv, t, 0., false);
                 write_frame(t);
-                summary.set("integrator", "quasi-static newton");
-                summary.set("steps", n_steps);
-                summary.set("newton_iterations", newton_total);
-                summary.set("linear_iterations", linear_total);
-                summary.set("cutbacks", cutbacks_total);
+                set_counters();
                 summary.set("end_time_reached", t);
                 std::ostringstream m;
                 m << "quasi-static newton: the load step from t = " << t
@@ -821,21 +831,15 @@ namespace fracas
           }
       }
 
-    summary.set("integrator", "quasi-static newton");
+    // linear_factorizations: direct, numeric factorizations; Krylov, AMG set-ups. Fewer than
+    // linear_solves where solves share a matrix (opening control: two per step).
+    set_counters();
     summary.set("linear_solver", solver_name);
     if (solver_name == "direct")
       summary.set("direct_solver_package", direct_package);
-    // Direct: numeric factorizations; Krylov: AMG set-ups. Fewer than linear_solves where
-    // solves share a matrix (opening control: two per step).
-    summary.set("linear_factorizations", factorizations);
-    summary.set("steps", n_steps);
-    summary.set("newton_iterations", newton_total);
-    summary.set("linear_iterations", linear_total);
-    summary.set("linear_solves", solves);
     summary.set("newton_iterations_per_step", n_steps > 0 ? double(newton_total) / n_steps : 0.);
     summary.set("linear_iterations_per_solve", solves > 0 ? double(linear_total) / solves : 0.);
     summary.set("max_newton_iterations_in_a_step", max_iters_step);
-    summary.set("cutbacks", cutbacks_total);
     summary.set("nonlocal_pre_passes", nonlocal_passes);
     if (nonlocal_iterations > 0 && P.nonlocal)
       {

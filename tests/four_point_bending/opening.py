@@ -11,7 +11,8 @@ factor of the plate displacement is solved for in each step (two linear solves).
 2. The fibre-cement beam of the prm (no snap-back on this mesh): the same peak as under plate
    control (implex.py reference 417.72 N; with eq. 4.30 417.54 N) within 1 %, to 0.5 mm.
    Its two solves per step share one factorization; MUMPS and CG + AMG give the same history.
-3. Opening control needs IMPL-EX and existing probes: exit 2 with the parameter named."""
+3. Stopped by 'Maximum steps' (exit 3), summary.json keeps the counters.
+4. Opening control needs IMPL-EX and existing probes: exit 2 with the parameter named."""
 import math
 import os
 import sys
@@ -84,6 +85,15 @@ if rc == 0:
             diff = max(abs(a - b) for a, b in zip(P, P2)) / max(P) if len(P2) == len(P) else float("inf")
             print("%s: %d steps, largest load difference from KLU %.2e of the peak" % (name, len(P2) - 1, diff))
             check(diff < 1e-7, "%s: the same load history as KLU (%.2e)" % (name, diff))
+
+# Stopped by 'Maximum steps' (exit 3): summary.json still has the run's counters.
+rc, so, se, out = run(prm, OPEN + [QN + "Maximum steps=20"], out=os.path.join(SCRATCH, "opening_max_steps"))
+check(rc == 3, "Maximum steps = 20: exit 3 (rc=%d)" % rc)
+if rc == 3:
+    s = summary(out)
+    check(s.get("steps") == 20 and s.get("linear_solves") == 40 and s.get("linear_factorizations") == 20,
+          "exit 3: summary.json has the counters (steps %s, solves %s, factorizations %s)"
+          % (s.get("steps"), s.get("linear_solves"), s.get("linear_factorizations")))
 
 rc, so, se, out = run(prm, OPEN + ["Material model/Orthotropic damage/Stress integration=implicit"],
                       out=os.path.join(SCRATCH, "opening_implicit"))
