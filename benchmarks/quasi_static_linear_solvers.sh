@@ -15,24 +15,13 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${1:-build}
 MESHES=${2:-fine:0.1 extra_fine:0.03}
-# End time = OPEN (the opening end is 1 mm per unit time), steps as fractions of it.
-fr() { /usr/bin/python3 -c "print('%.12g' % ($1 / $OPEN))"; }
 OUT=$(mktemp -d)
 CSV=results/quasi_static_linear_solvers.csv
 source scripts/four_point_bending_lib.sh
-settings() {
-base=(--set "Material model/Orthotropic damage/Regularization=staggered nonlocal"
-      --set "Boundary conditions/Fixed=" --set "Boundary conditions/Prescribed displacement="
-      --set "Boundary conditions/Hinged plate=load: y = -0.0005, spreader 0.505; support_left: y = 0, pin x; support_right: y = 0"
-      "${OC[@]}" --set "${Q}End time=$OPEN" --set "${Q}Opening end=${OPEN}e-3"
-      --set "${Q}Initial step=$(fr 0.000625)" --set "${Q}Maximum step=$(fr 0.000625)"
-      --set "${Q}Minimum step=$(fr 1e-7)" --set "${Q}IMPL-EX error tolerance=0.02" --set "$I"
-      --set "Output/VTU frames=0")
-}
 echo "mesh,open_mm,solver,dofs,steps,wall_s,linear_solve_s,solves,factorizations,iterations_per_solve,max_load_diff_rel" > $CSV.tmp
 for spec in $MESHES; do
   mesh=${spec%%:*} OPEN=${spec#*:}
-  settings
+  beam_to_opening $OPEN
   for solver in klu mumps cg gmres; do
     case $solver in
       klu|mumps) s=(--set "${Q}Linear solver=direct" --set "${Q}Direct solver package=$solver") ;;
@@ -41,7 +30,7 @@ for spec in $MESHES; do
     d=$OUT/$mesh-$solver
     rc=0
     $BUILD/fracas prm/four_point_bending.prm --output-dir $d --set "Scene/Four point bending/Mesh=${mesh/_/ }" \
-      "${base[@]}" "${s[@]}" > $d.log 2>&1 || rc=$?
+      "${BEAM[@]}" "${s[@]}" > $d.log 2>&1 || rc=$?
     if [ $rc != 0 ]; then # a failed solver is a row too: its reason from the log
       why=$(grep -o "AztecOO::Iterate error code [-0-9]*: [a-z ]*\|cannot be converged[^(]*" $d.log | head -1)
       echo "$mesh,$OPEN,$solver,,,,,,,,exit $rc: ${why:-see log}" >> $CSV.tmp

@@ -16,19 +16,13 @@ source scripts/four_point_bending_lib.sh
 echo "mesh,open_mm,build,repeat,steps,wall_s,linear_solve_s,history_identical_to_A1"
 for spec in $MESHES; do
   mesh=${spec%%:*} OPEN=${spec#*:}
-  fr() { /usr/bin/python3 -c "print('%.12g' % ($1 / $OPEN))"; }
+  beam_to_opening $OPEN
   for rep in 1 2; do
     for build in A B; do
       exe=$A; [ $build = B ] && exe=$B
       d=$OUT/$mesh-$build$rep
       $exe prm/four_point_bending.prm --output-dir $d --set "Scene/Four point bending/Mesh=${mesh/_/ }" \
-        --set "Material model/Orthotropic damage/Regularization=staggered nonlocal" \
-        --set "Boundary conditions/Fixed=" --set "Boundary conditions/Prescribed displacement=" \
-        --set "Boundary conditions/Hinged plate=load: y = -0.0005, spreader 0.505; support_left: y = 0, pin x; support_right: y = 0" \
-        "${OC[@]}" --set "${Q}End time=$OPEN" --set "${Q}Opening end=${OPEN}e-3" \
-        --set "${Q}Initial step=$(fr 0.000625)" --set "${Q}Maximum step=$(fr 0.000625)" \
-        --set "${Q}Minimum step=$(fr 1e-7)" --set "${Q}IMPL-EX error tolerance=0.02" --set "$I" \
-        --set "Output/VTU frames=0" > $d.log 2>&1
+        "${BEAM[@]}" > $d.log 2>&1
       same=$(cmp -s $d/history.csv $OUT/$mesh-A1/history.csv && echo yes || echo no)
       /usr/bin/python3 -c "
 import json; s = json.load(open('$d/summary.json'))

@@ -20,3 +20,17 @@ SP="--plates spreader --spreader-pivot 0.505"
 OC=(--set "${Q}Control=opening" --set "${Q}Opening probes=opening_left, opening_right" --set "${Q}Opening end=1e-3"
     --set "${Q}Minimum step=1e-7")
 I="Scene/Four point bending/Imperfection depth fraction=0.01"
+# For the benchmarks: session 15's nonlocal beam (spreader, opening + error control 0.02, bump) run
+# only to the crack opening $1 (mm), with the full run's load steps (End time = the opening, the
+# step fractions scaled by it). Sets the array BEAM of --set arguments.
+beam_to_opening() {
+  local open=$1
+  fr() { /usr/bin/python3 -c "print('%.12g' % ($1 / $open))"; }
+  BEAM=(--set "${M}Regularization=staggered nonlocal"
+        --set "Boundary conditions/Fixed=" --set "Boundary conditions/Prescribed displacement="
+        --set "Boundary conditions/Hinged plate=load: y = -0.0005, spreader 0.505; support_left: y = 0, pin x; support_right: y = 0"
+        "${OC[@]}" --set "${Q}End time=$open" --set "${Q}Opening end=${open}e-3"
+        --set "${Q}Initial step=$(fr 0.000625)" --set "${Q}Maximum step=$(fr 0.000625)"
+        --set "${Q}Minimum step=$(fr 1e-7)" --set "${Q}IMPL-EX error tolerance=0.02" --set "$I"
+        --set "Output/VTU frames=0")
+}
