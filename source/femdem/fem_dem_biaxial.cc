@@ -102,6 +102,13 @@ namespace fracas::femdem
                       "The bottom nodes with x <= this fraction of the width are fixed in x (rough), the others are "
                       "free in x (smooth); all are fixed in y. The corner x = 0 is always pinned. 0.5: the "
                       "asymmetric bottom of this scene (0: only the corner, which a homogeneous field satisfies).");
+    prm.declare_entry("Weak zone radius", "0", Double(0),
+                      "A weak zone that starts the band (as the imperfect cells of the simple shear): the points within "
+                      "this radius (m) of the zone's centre are served by the RVE of slot 'Weak zone RVE' from the "
+                      "start (e.g. the packing with Grains removed > 0). 0: none.");
+    prm.declare_entry("Weak zone x", "0.5", Double(0, 1), "The zone's centre, as a fraction of the width.");
+    prm.declare_entry("Weak zone y", "0.5", Double(0, 1), "The zone's centre, as a fraction of the height.");
+    prm.declare_entry("Weak zone RVE", "2", Integer(1, 3), "The rve-driven slot of the weak zone's points.");
     prm.declare_entry("Output interval", "10", Integer(1), "Steps between rows of biaxial.csv.");
     prm.declare_entry("Element output interval", "50", Integer(1), "Steps between the per-element rows of elements.csv.");
   }
@@ -125,6 +132,10 @@ namespace fracas::femdem
     slow_time        = prm.get_double("Slow time");
     output_interval  = prm.get_integer("Output interval");
     element_interval = prm.get_integer("Element output interval");
+    weak_radius      = prm.get_double("Weak zone radius");
+    weak_x           = prm.get_double("Weak zone x");
+    weak_y           = prm.get_double("Weak zone y");
+    weak_slot        = prm.get_integer("Weak zone RVE");
     require(width > 0 && height > 0 && thickness > 0, where + "Width", "the block needs positive dimensions");
     require(parse_mesh(mesh_name, nx, ny), where + "Mesh",
             "unknown mesh '" + mesh_name + "': coarse (8x21), medium (10x26), fine (12x32) or NXxNY, e.g. 4x10");
@@ -170,6 +181,28 @@ namespace fracas::femdem
     const double dt_cr = problem->critical_time_step() * std::sqrt(mass_scaling);
     require(time_step <= dt_cr * (1. + 1e-12), where + "Time step",
             "above the critical coarse step " + std::to_string(dt_cr) + " s (eq. 2.65 with the mass scaling)");
+    if (weak_radius > 0.)
+      {
+        const auto *rd = rve_driven(*problem);
+        require(rd != nullptr, where + "Weak zone radius", "a weak zone needs the rve-driven material (or set 0)");
+        unsigned n = 0;
+        problem->for_each_point([&](const dealii::Point<3> &c, double, const QuadraturePointState<3> &) {
+          n += in_weak_zone(c);
+        });
+        require(dealii::Utilities::MPI::sum(n, ctx.comm) > 0, where + "Weak zone radius",
+                std::to_string(weak_radius) + " m holds no quadrature point of this mesh: enlarge it or set 0");
+        bool has = true;
+        try
+          {
+            rd->rve(weak_slot - 1);
+          }
+        catch (const std::out_of_range &)
+          {
+            has = false;
+          }
+        require(has, where + "Weak zone RVE",
+                "slot " + std::to_string(weak_slot) + " of Material model/Rve-driven has no RVE");
+      }
     dt_run = time_step > 0. ? time_step : 0.9 * dt_cr;
     require(dt_run <= loading_time, where + "Time step", "0.9 x the critical step exceeds the Loading time");
     require(mass_damping * dt_run < 1., where + "Mass damping", "c dt must be below 1");
@@ -233,6 +266,18 @@ namespace fracas::femdem
       return true;
     };
     const double area = width * thickness;
+
+    // ---- the weak zone: its points are served by the weak slot from the start
+    unsigned weak_points = 0;
+    if (weak_radius > 0. && rd)
+      P.for_each_point([&](const dealii::Point<3> &c, double, const QuadraturePointState<3> &q) {
+        if (in_weak_zone(c))
+          {
+            rd->request_switch(static_cast<unsigned>(q.committed[1]), weak_slot - 1);
+            ++weak_points;
+          }
+      });
+    weak_points = dealii::Utilities::MPI::sum(weak_points, comm);
 
     // ---- per-element samples (gathered by element number; each point has one owner: exact)
     const unsigned      n_el = nx * ny, n_pc = 8;
@@ -458,6 +503,7 @@ namespace fracas::femdem
     m.set("final_axial_strain", -U[gid(0, ny, 1)] / height).set("top_velocity", v0);
     m.set("slow_strain", slow_strain).set("slow_time", slow_time).set("slow_top_velocity", load.v1);
     m.set("confining_pressure", p0).set("mass_scaling", mass_scaling).set("mass_damping", mass_damping);
+    m.set("weak_zone_radius", weak_radius).set("weak_zone_points", weak_points);
     m.set("rough_bottom_nodes", n_rough);
     m.set("coarse_critical_time_step_eq_2_65", P.critical_time_step());
     m.set("coarse_critical_time_step_mass_scaled", P.critical_time_step() * std::sqrt(mass_scaling));

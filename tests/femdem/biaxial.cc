@@ -8,8 +8,9 @@
 //     confining pressure is held (the points' mean sigma_xx is -p0: every vertical cut carries the
 //     side force), the bottom reaction equals the top load, the deviator rises, the DEM steps are
 //     counted; the nonlocal run's self weights are below 1 (the average does something);
-// (3) bad input: an unknown mesh, a nonlocal regularization without the decorator (and the reverse)
-//     are refused naming the parameter.
+// (3) bad input: an unknown mesh, a nonlocal regularization without the decorator (and the reverse),
+//     a weak zone that holds no point or names an empty RVE slot, are refused naming the parameter;
+// (4) the weak zone: exactly the points within its radius are served by its RVE slot from the start.
 #define BOOST_TEST_MODULE femdem_biaxial
 #include <boost/test/unit_test.hpp>
 
@@ -318,6 +319,12 @@ subsection Scene
   refused("    set Regularization = nonlocal\n", rd, "Scene/Fem dem biaxial/Regularization");
   refused("    set Regularization = local\n", nl, "Scene/Fem dem biaxial/Regularization");
   refused("    set Regularization = gradient\n", rd, "Scene/Fem dem biaxial/Regularization");
+  const std::string rd_dem = "subsection Material model\n  set Model name = rve-driven\n" + rve + "end\n";
+  refused("    set Mesh = 2x4\n    set Width = 0.02\n    set Height = 0.04\n    set Weak zone radius = 1e-3\n"
+          "    set Weak zone x = 0.5\n",
+          rd_dem, "Scene/Fem dem biaxial/Weak zone radius"); // centre (10, 20) mm: the nearest point is 7 mm away
+  refused("    set Mesh = 2x4\n    set Width = 0.02\n    set Height = 0.04\n    set Weak zone radius = 1e-2\n", rd_dem,
+          "Scene/Fem dem biaxial/Weak zone RVE"); // slot 2 is empty
   refused("    set Final axial strain = 0.01\n    set Slow strain = 0.02\n    set Slow time = 0.5\n", rd,
           "Scene/Fem dem biaxial/Slow strain");
   refused("    set Final axial strain = 0.01\n    set Slow strain = 0.005\n    set Slow time = 0.95\n", rd,
@@ -326,4 +333,53 @@ subsection Scene
   BOOST_TEST(femdem::FemDemBiaxialScene::parse_mesh("12x32", nx, ny));
   BOOST_TEST(nx == 12u);
   BOOST_TEST(ny == 32u);
+}
+
+BOOST_AUTO_TEST_CASE(the_weak_zone_points_start_on_their_slot)
+{
+  // one point within 1 mm of (5, 15) mm: the element of column 1, row 2; slot 2 is the cell with 5 grains removed
+  const std::string weak = R"(
+    set Regularization = local
+    set Weak zone radius = 1e-3
+    set Weak zone x = 0.25
+    set Weak zone y = 0.375
+    set Weak zone RVE = 2
+)";
+  std::string rve2 = rve;
+  const std::string slot2 = R"(    subsection RVE 2
+      set Model name = DEM
+      subsection DEM
+        set Number of grains = 100
+        set Minimum diameter = 0.8e-3
+        set Maximum diameter = 1.0e-3
+        set Size distribution = uniform diameter
+        set Random seed = 3
+        set Grains removed = 5
+        set Unbalanced force tolerance = 0.05
+        set Apply steps = 10
+        set Minimum relaxation steps = 10
+        set Maximum relaxation steps = 500
+      end
+    end
+)";
+  rve2.insert(rve2.rfind("  end"), slot2);
+  const std::string text = block + weak + dem_loading + "    set Final axial strain = 2e-4\n    set Loading time = 1.2e-3\n"
+                           "    set Ramp time = 6e-4\n    set Element output interval = 10\n" + fe +
+                           "subsection Material model\n  set Model name = rve-driven\n" + rve2 + "end\n";
+  Json summary;
+  run(text, "femdem_biaxial_weak", summary);
+  BOOST_TEST(metric(summary, "weak_zone_points") == 1.);
+  const auto e = read_csv("femdem_biaxial_weak/elements.csv");
+  BOOST_TEST(e.at("row").size() == 2u * 8u); // steps 0 and 10
+  double q_weak = 0., q_other = 0.;
+  for (std::size_t k = 0; k < e.at("row").size(); ++k)
+    {
+      const bool in = e.at("row")[k] == 2. && e.at("column")[k] == 1.;
+      BOOST_TEST(e.at("slot")[k] == (in ? 1. : 0.), "row " << e.at("row")[k] << " column " << e.at("column")[k]);
+      if (k >= 8)
+        (in ? q_weak : q_other) += (e.at("sigma_xx")[k] - e.at("sigma_yy")[k]) / (in ? 1. : 7.);
+    }
+  // the weak cell is another cell: its deviator differs from the mean of the others
+  BOOST_TEST_MESSAGE("q weak " << q_weak << " others " << q_other);
+  BOOST_TEST(std::abs(q_weak - q_other) > 1e-3 * std::abs(q_other));
 }

@@ -41,6 +41,8 @@
 // every free dof; c = 0 by default).
 #include <fracas/core/scene.h>
 
+#include <deal.II/base/point.h>
+
 #include <memory>
 #include <string>
 
@@ -76,7 +78,15 @@ namespace fracas::femdem
     double       width = 0.04, height = 0.105, thickness = 0.005, p0 = 416e3;
     double       final_strain = 0.04, loading_time = 1., ramp_time = 0.1, time_step = 1e-3, mass_scaling = 1.;
     double       rough_fraction = 0.5, mass_damping = 0., slow_strain = 0., slow_time = 0.;
+    double       weak_radius = 0., weak_x = 0.5, weak_y = 0.5; // the weak zone (0: none)
+    unsigned int weak_slot = 2;
     unsigned int nx = 8, ny = 21;
+    /** Whether a point lies in the weak zone (within Weak zone radius of its centre). */
+    bool in_weak_zone(const dealii::Point<3> &c) const
+    {
+      const double dx = c[0] - weak_x * width, dy = c[1] - weak_y * height;
+      return weak_radius > 0. && dx * dx + dy * dy <= weak_radius * weak_radius;
+    }
     unsigned int output_interval = 10, element_interval = 50;
   };
 } // namespace fracas::femdem
