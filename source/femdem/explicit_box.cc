@@ -2,6 +2,7 @@
 #include <deal.II/base/mpi.h>
 #include <deal.II/grid/grid_generator.h>
 
+#include <fracas/core/input_error.h>
 #include <fracas/femdem/explicit_box.h>
 #include <fracas/material/corotational.h>
 #include <fracas/material/nonlocal_strain_increment.h>
@@ -102,6 +103,21 @@ namespace fracas::femdem
   const rve::RveDriven<3> *rve_driven(const SolidProblem<3> &P)
   {
     return P.material ? rve_driven(*P.material) : nullptr;
+  }
+
+  void require_rve_slot(const rve::RveDriven<3> &rd, const unsigned int slot, const std::string &param)
+  {
+    bool has = slot > 0;
+    try
+      {
+        if (has)
+          rd.rve(slot - 1);
+      }
+    catch (const std::out_of_range &)
+      {
+        has = false;
+      }
+    require(has, param, "slot " + std::to_string(slot) + " of Material model/Rve-driven has no RVE");
   }
 
   std::vector<const DemRVE<3> *> dem_rves(const rve::RveDriven<3> *rd)

@@ -191,17 +191,7 @@ namespace fracas::femdem
         });
         require(dealii::Utilities::MPI::sum(n, ctx.comm) > 0, where + "Weak zone radius",
                 std::to_string(weak_radius) + " m holds no quadrature point of this mesh: enlarge it or set 0");
-        bool has = true;
-        try
-          {
-            rd->rve(weak_slot - 1);
-          }
-        catch (const std::out_of_range &)
-          {
-            has = false;
-          }
-        require(has, where + "Weak zone RVE",
-                "slot " + std::to_string(weak_slot) + " of Material model/Rve-driven has no RVE");
+        require_rve_slot(*rd, weak_slot, where + "Weak zone RVE");
       }
     dt_run = time_step > 0. ? time_step : 0.9 * dt_cr;
     require(dt_run <= loading_time, where + "Time step", "0.9 x the critical step exceeds the Loading time");

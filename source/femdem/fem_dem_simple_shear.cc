@@ -105,17 +105,7 @@ namespace fracas::femdem
       {
         const auto *rd = rve_driven(*problem);
         require(rd != nullptr, where + "Imperfect row", "an imperfect cell needs the rve-driven material (or set 0)");
-        bool has = true;
-        try
-          {
-            rd->rve(imperfect_slot - 1);
-          }
-        catch (const std::out_of_range &)
-          {
-            has = false;
-          }
-        require(has, where + "Imperfect RVE",
-                "slot " + std::to_string(imperfect_slot) + " of Material model/Rve-driven has no RVE");
+        require_rve_slot(*rd, imperfect_slot, where + "Imperfect RVE");
       }
     prep_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }

@@ -345,24 +345,13 @@ BOOST_AUTO_TEST_CASE(the_weak_zone_points_start_on_their_slot)
     set Weak zone y = 0.375
     set Weak zone RVE = 2
 )";
-  std::string rve2 = rve;
-  const std::string slot2 = R"(    subsection RVE 2
-      set Model name = DEM
-      subsection DEM
-        set Number of grains = 100
-        set Minimum diameter = 0.8e-3
-        set Maximum diameter = 1.0e-3
-        set Size distribution = uniform diameter
-        set Random seed = 3
-        set Grains removed = 5
-        set Unbalanced force tolerance = 0.05
-        set Apply steps = 10
-        set Minimum relaxation steps = 10
-        set Maximum relaxation steps = 500
-      end
-    end
-)";
-  rve2.insert(rve2.rfind("  end"), slot2);
+  // slot 2: the test cell of slot 1 with 5 grains removed
+  std::string       rve2  = rve;
+  const std::size_t from  = rve.find("    subsection RVE 1"), to = rve.rfind("  end");
+  std::string       slot2 = rve.substr(from, to - from);
+  slot2.replace(slot2.find("RVE 1"), 5, "RVE 2");
+  slot2.insert(slot2.find("        set Random seed"), "        set Grains removed = 5\n");
+  rve2.insert(to, slot2);
   const std::string text = block + weak + dem_loading + "    set Final axial strain = 2e-4\n    set Loading time = 1.2e-3\n"
                            "    set Ramp time = 6e-4\n    set Element output interval = 10\n" + fe +
                            "subsection Material model\n  set Model name = rve-driven\n" + rve2 + "end\n";

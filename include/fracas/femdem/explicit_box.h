@@ -77,6 +77,8 @@ namespace fracas::femdem
   const rve::RveDriven<3> *rve_driven(const SolidProblem<3> &P);
   /** The DEM RVEs among its slots. */
   std::vector<const DemRVE<3> *> dem_rves(const rve::RveDriven<3> *rd);
+  /** Refuses, naming `param`, a slot (1-based, as in the prm) that Material model/Rve-driven does not have. */
+  void require_rve_slot(const rve::RveDriven<3> &rd, unsigned int slot, const std::string &param);
   /** DEM steps (relaxation + adoption) of these RVEs on this rank. */
   unsigned long dem_steps(const std::vector<const DemRVE<3> *> &dems);
   /** Statistics of the point's committed DEM cell; false if the point is not served by a DEM RVE. */
