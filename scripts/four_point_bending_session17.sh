@@ -8,7 +8,7 @@
 #   bash scripts/four_point_bending_session17.sh [build/fracas]   (OUT=output/fpb17; reads
 #     OUT15=output/fpb15 from scripts/four_point_bending_session15.sh and OUT16=output/fpb16 from
 #     scripts/four_point_bending_session16.sh); TABLES_ONLY=1 rebuilds the table.
-# Time on one core (the other one busy), build of ad7dfd9: about 2 h.
+# Time on one core (the other one busy most of the time), build of ad7dfd9: 110 min (13 839 steps).
 # Writes results/four_point_bending_nonlocal_tolerance_0p01.{csv,png}.
 set -e
 cd "$(dirname "$0")/.."
