@@ -8,6 +8,9 @@
 #   bash scripts/four_point_bending_session17.sh [build/fracas]   (OUT=output/fpb17; reads
 #     OUT15=output/fpb15 from scripts/four_point_bending_session15.sh and OUT16=output/fpb16 from
 #     scripts/four_point_bending_session16.sh); TABLES_ONLY=1 rebuilds the table.
+#   PROBE=1 instead runs the minimum-step probe: the extra fine beam at tolerance 0.02 with Minimum step 1e-8
+#     (10x smaller) to an opening of 0.13 mm (beam_to_opening), and writes
+#     results/four_point_bending_min_step_probe.csv (scripts/four_point_bending_min_step_probe.py).
 # Time on one core (the other one busy most of the time), build of ad7dfd9: 110 min (13 839 steps).
 # Writes results/four_point_bending_nonlocal_tolerance_0p01.{csv,png}.
 set -e
@@ -17,6 +20,15 @@ OUT=${OUT:-output/fpb17}
 OUT15=${OUT15:-output/fpb15}
 OUT16=${OUT16:-output/fpb16}
 source scripts/four_point_bending_lib.sh
+if [ -n "$PROBE" ]; then
+  beam_to_opening 0.13
+  mkdir -p $OUT/probe_min1e-8
+  [ -n "$TABLES_ONLY" ] || nice -n 5 $FRACAS prm/four_point_bending.prm --output-dir $OUT/probe_min1e-8 \
+    --set "Scene/Four point bending/Mesh=extra fine" "${BEAM[@]}" \
+    --set "${Q}Minimum step=$(/usr/bin/python3 -c "print('%.12g' % (1e-8 / 0.13))")" > $OUT/probe_min1e-8.log
+  /usr/bin/python3 scripts/four_point_bending_min_step_probe.py $OUT15 $OUT16 $OUT results/four_point_bending_min_step_probe.csv
+  exit 0
+fi
 if [ -z "$TABLES_ONLY" ]; then
   study sx01_xfine extra_fine staggered_nonlocal 0.0003125 $SP "${OC[@]}" --set "${Q}IMPL-EX error tolerance=0.01" --set "$I"
 fi
