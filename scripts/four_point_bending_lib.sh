@@ -34,3 +34,12 @@ beam_to_opening() {
         --set "${Q}Minimum step=$(fr 1e-7)" --set "${Q}IMPL-EX error tolerance=0.02" --set "$I"
         --set "Output/VTU frames=0")
 }
+# Stops (exit 1) unless every run named in the --run arguments of the study tables ("--run LABEL:DIR ...")
+# has its summary.json: the session scripts' tables read earlier sessions' runs.
+require_runs() {
+  local r
+  for r in "$@"; do
+    [ "$r" = --run ] && continue
+    [ -f "${r#*:}/summary.json" ] || { echo "missing run ${r#*:} (see the header)"; exit 1; }
+  done
+}

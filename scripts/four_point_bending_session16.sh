@@ -35,10 +35,7 @@ for m in si02:staggered_nonlocal i02:rescaling ni02:none; do
   done
   runs+=(--run "extra_fine,${method}_opening_error_0.02_imperfection,0.3125,1:$OUT/${p}_xfine/$method-extra_fine")
 done
-for r in "${runs[@]}"; do
-  [ "$r" = --run ] && continue
-  [ -f "${r#*:}/summary.json" ] || { echo "missing run ${r#*:} (see the header)"; exit 1; }
-done
+require_runs "${runs[@]}"
 T="bash scripts/four_point_bending_session16.sh, build of $(git rev-parse --short HEAD); spreader 0.505, opening + error control 0.02, bump 1 % of the depth"
 /usr/bin/python3 scripts/four_point_bending_step_convergence.py --localization --opening-mm 0.1,0.12,0.15,0.2,0.3 \
   --csv results/four_point_bending_six_meshes.csv --png results/four_point_bending_six_meshes.png \

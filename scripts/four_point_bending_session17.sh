@@ -39,10 +39,7 @@ for r in coarse:coarse medium:medium h0p8333:custom:h0.8333 fine:fine h0p5:custo
 done
 runs+=(--run "extra_fine,staggered_nonlocal_opening_error_0.01_imperfection,0.3125,1:$OUT/sx01_xfine/staggered_nonlocal-extra_fine")
 runs+=(--run "extra_fine,staggered_nonlocal_opening_error_0.02_imperfection,0.3125,1:$OUT16/si02_xfine/staggered_nonlocal-extra_fine")
-for r in "${runs[@]}"; do
-  [ "$r" = --run ] && continue
-  [ -f "${r#*:}/summary.json" ] || { echo "missing run ${r#*:} (see the header)"; exit 1; }
-done
+require_runs "${runs[@]}"
 T="bash scripts/four_point_bending_session17.sh, build of $(git rev-parse --short HEAD); nonlocal, spreader 0.505, opening + error control, bump 1 % of the depth"
 /usr/bin/python3 scripts/four_point_bending_step_convergence.py --localization --opening-mm 0.1,0.12,0.15,0.2,0.3 \
   --csv results/four_point_bending_nonlocal_tolerance_0p01.csv --png results/four_point_bending_nonlocal_tolerance_0p01.png \
