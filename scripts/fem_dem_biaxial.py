@@ -43,8 +43,17 @@ PRM = os.path.join(ROOT, "prm/fem_dem_biaxial.prm")
 OUT = os.path.join(ROOT, os.environ.get("OUT", "out-fem-dem/biaxial"))
 RES = os.path.join(ROOT, os.environ.get("RES", "results"))
 MESHES = [("coarse", 8, 21), ("medium", 10, 26), ("fine", 12, 32)]
+if os.environ.get("MESHES"):  # only these (scripts/fem_dem_biaxial_long.sh)
+    MESHES = [m for m in MESHES if m[0] in os.environ["MESHES"].split()]
 REGS = ["local", "nonlocal"]
 POST_STRAINS = [0.01, 0.015, 0.02, 0.025, 0.03, 0.035]
+# TAG (e.g. "_long") suffixes every file this script writes in RES; FINAL (e.g. 0.10) is the final axial
+# strain of runs made past the prm's 3.5 % (scripts/fem_dem_biaxial_long.sh): the post-peak strains are
+# then 1 %, 1.5 %, ..., 3.5 % and every 1 % from 4 % to FINAL, and the table gives the mean past 3.5 % too.
+TAG = os.environ.get("TAG", "")
+if os.environ.get("FINAL"):
+    POST_STRAINS = POST_STRAINS + [e / 100 for e in range(4, int(round(100 * float(os.environ["FINAL"]))) + 1)]
+PRODUCER = os.environ.get("PRODUCER", "/usr/bin/python3 scripts/fem_dem_biaxial.py")
 W, H = 0.04, 0.105
 PRM_FINAL_STRAIN, PRM_LOADING_TIME = 0.035, 0.3  # as in the prm (one rate, Ramp time = 0)
 R, ELL = 6.75e-3, 3.375e-3  # as in the prm: Nonlocal radius, Gaussian length
@@ -190,7 +199,7 @@ def analyse():
                 rows.append((e, vals, (max(vals) - min(vals)) / np.mean(vals)))
         spreads[reg] = rows
     # CSV of the runs
-    with open(os.path.join(RES, "fem_dem_biaxial.csv"), "w") as f:
+    with open(os.path.join(RES, f"fem_dem_biaxial{TAG}.csv"), "w") as f:
         w = csv.writer(f)
         w.writerow(["mesh", "regularization", "elements_x", "elements_y", "points", "time_step", "steps", "peak_q",
                     "peak_axial_strain", "final_axial_strain"] + [f"q_at_{e:g}" for e in POST_STRAINS] +
@@ -209,7 +218,7 @@ def analyse():
                         b["half_zone_elements"], f"{mt.get('nonlocal_self_weight_mean', 1.0):.4g}", mt["dem_steps"],
                         mt["dem_relaxations_not_converged"], f"{r['wall']:.1f}",
                         f"{mt['max_top_bottom_mismatch_after_ramp']:.4g}", mt["stopped_early"]])
-    with open(os.path.join(RES, "fem_dem_biaxial_curves.csv"), "w") as f:
+    with open(os.path.join(RES, f"fem_dem_biaxial{TAG}_curves.csv"), "w") as f:
         w = csv.writer(f)
         w.writerow(["mesh", "regularization", "axial_strain", "q_top", "q_bottom", "q", "q_smoothed", "volumetric_strain"])
         for (m, reg), r in runs.items():
@@ -234,9 +243,9 @@ def analyse():
     axs[0].set_ylabel("q = sigma_axial - p0 (kPa)")
     fig.suptitle("FEM x DEM plane-strain biaxial, p0 = 416 kPa (faint: raw, bold: 5-row moving mean)")
     fig.tight_layout()
-    fig.savefig(os.path.join(RES, "fem_dem_biaxial.png"), dpi=120)
+    fig.savefig(os.path.join(RES, f"fem_dem_biaxial{TAG}.png"), dpi=120)
     # contours: total compressive vertical strain at the last snapshot, and its increment since the peak
-    fig, axs = plt.subplots(2, 6, figsize=(14, 7.5))
+    fig, axs = plt.subplots(2, 2 * len(MESHES), figsize=(14 * len(MESHES) / 3 + 1, 7.5), squeeze=False)
     for i, reg in enumerate(REGS):
         for j, (m, nx, ny) in enumerate(MESHES):
             for k, what in enumerate(["total", "since peak"]):
@@ -264,7 +273,7 @@ def analyse():
                     ttl += f"\nband {r['band']['width_mm']:.1f} mm"
                 ax.set_title(ttl, fontsize=8)
     fig.tight_layout()
-    fig.savefig(os.path.join(RES, "fem_dem_biaxial_contours.png"), dpi=110)
+    fig.savefig(os.path.join(RES, f"fem_dem_biaxial{TAG}_contours.png"), dpi=110)
     write_md(runs, spreads, strains)
 
 
@@ -272,10 +281,11 @@ def write_md(runs, spreads, strains):
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
     L = []
     L.append("# FEM x DEM example (d): plane-strain biaxial compression, local against nonlocal, three meshes\n")
-    L.append(f"Seed §2.3.5 (Figs. 2.15-2.19). Produced by `/usr/bin/python3 scripts/fem_dem_biaxial.py` at commit "
-             f"`{commit}` (the runs of `prm/fem_dem_biaxial.prm`, outputs in `out-fem-dem/biaxial/`); "
-             "numbers: `results/fem_dem_biaxial.csv`, curves: `results/fem_dem_biaxial_curves.csv`, plots: "
-             "`results/fem_dem_biaxial.png` (q against axial strain), `results/fem_dem_biaxial_contours.png` "
+    out_rel = os.path.relpath(OUT, ROOT)
+    L.append(f"Seed §2.3.5 (Figs. 2.15-2.19). Produced by `{PRODUCER}` at commit "
+             f"`{commit}` (the runs of `prm/fem_dem_biaxial.prm`, outputs in `{out_rel}/`); "
+             f"numbers: `results/fem_dem_biaxial{TAG}.csv`, curves: `results/fem_dem_biaxial{TAG}_curves.csv`, plots: "
+             f"`results/fem_dem_biaxial{TAG}.png` (q against axial strain), `results/fem_dem_biaxial{TAG}_contours.png` "
              "(compressive vertical strain per element).\n")
     any_run = next(iter(runs.values()))
     mt = any_run["s"]["metrics"]
@@ -321,21 +331,31 @@ def write_md(runs, spreads, strains):
                  f"{mt['max_top_bottom_mismatch_after_ramp']:.3f} | {mt['stopped_early']} |")
     L.append("")
     L.append("## Post-peak spread across the three meshes\n")
-    L.append("(max - min) / mean of q (5-row moving mean of (q_top + q_bottom) / 2) at fixed axial strains past the latest "
-             "peak + 0.5 %:\n")
-    L.append("| axial strain (%) | local: q coarse / medium / fine (kPa) | local spread | nonlocal: q (kPa) | nonlocal spread |")
-    L.append("|---|---|---|---|---|")
-    loc = {e: (v, s) for e, v, s in spreads.get("local", [])}
-    nlo = {e: (v, s) for e, v, s in spreads.get("nonlocal", [])}
-    for e in strains:
-        a = loc.get(e)
-        b = nlo.get(e)
-        fa = (" / ".join(f"{x / 1e3:.0f}" for x in a[0]), f"{100 * a[1]:.1f} %") if a else ("-", "-")
-        fb = (" / ".join(f"{x / 1e3:.0f}" for x in b[0]), f"{100 * b[1]:.1f} %") if b else ("-", "-")
-        L.append(f"| {100 * e:.1f} | {fa[0]} | {fa[1]} | {fb[0]} | {fb[1]} |")
-    ml = np.mean([s for _, _, s in spreads.get("local", [])]) if spreads.get("local") else np.nan
-    mn = np.mean([s for _, _, s in spreads.get("nonlocal", [])]) if spreads.get("nonlocal") else np.nan
-    L.append(f"| **mean** | | **{100 * ml:.1f} %** | | **{100 * mn:.1f} %** |\n")
+    if len(MESHES) < 3:
+        L.append("Not computed: only " + ", ".join(m for m, _, _ in MESHES) + " run here.\n")
+    else:
+        L.append("(max - min) / mean of q (5-row moving mean of (q_top + q_bottom) / 2) at fixed axial strains past the latest "
+                 "peak + 0.5 %:\n")
+        L.append("| axial strain (%) | local: q coarse / medium / fine (kPa) | local spread | nonlocal: q (kPa) | nonlocal spread |")
+        L.append("|---|---|---|---|---|")
+        loc = {e: (v, s) for e, v, s in spreads.get("local", [])}
+        nlo = {e: (v, s) for e, v, s in spreads.get("nonlocal", [])}
+        for e in strains:
+            a = loc.get(e)
+            b = nlo.get(e)
+            fa = (" / ".join(f"{x / 1e3:.0f}" for x in a[0]), f"{100 * a[1]:.1f} %") if a else ("-", "-")
+            fb = (" / ".join(f"{x / 1e3:.0f}" for x in b[0]), f"{100 * b[1]:.1f} %") if b else ("-", "-")
+            L.append(f"| {100 * e:.1f} | {fa[0]} | {fa[1]} | {fb[0]} | {fb[1]} |")
+        ml = np.mean([s for _, _, s in spreads.get("local", [])]) if spreads.get("local") else np.nan
+        mn = np.mean([s for _, _, s in spreads.get("nonlocal", [])]) if spreads.get("nonlocal") else np.nan
+        L.append(f"| **mean** | | **{100 * ml:.1f} %** | | **{100 * mn:.1f} %** |")
+        late_l = [s for e, _, s in spreads.get("local", []) if e > 0.035 + 1e-9]
+        late_n = [s for e, _, s in spreads.get("nonlocal", []) if e > 0.035 + 1e-9]
+        if late_l or late_n:
+            fl = f"{100 * np.mean(late_l):.1f} %" if late_l else "-"
+            fn = f"{100 * np.mean(late_n):.1f} %" if late_n else "-"
+            L.append(f"| **mean past 3.5 %** | | **{fl}** | | **{fn}** |")
+        L.append("")
     L.append("## Band width per mesh\n")
     L.append("The band: elements whose increment of -eps_yy from the peak snapshot to the last exceeds twice its specimen "
              "mean; width = band area / band length, length = sqrt(12 x the largest second moment of the band's element "
@@ -344,7 +364,7 @@ def write_md(runs, spreads, strains):
              "increment, the same area / length; its angle is that of the zone's long axis from the x axis (0: horizontal).\n")
     L.append("| regularization | measure | " + " | ".join(f"{m} ({1e3 * W / nx:.1f} mm el.)" for m, nx, _ in MESHES) +
              " | spread |")
-    L.append("|---|---|---|---|---|---|")
+    L.append("|---|---|" + "---|" * len(MESHES) + "---|")
     for reg in REGS:
         for tag, label in [("", "> 2 x mean"), ("half_", "> (mean + max) / 2")]:
             ws = [runs[(m, reg)]["band"][tag + "width_mm"] if (m, reg) in runs else np.nan for m, _, _ in MESHES]
@@ -354,10 +374,42 @@ def write_md(runs, spreads, strains):
             sp = (max(good) - min(good)) / np.mean(good) if len(good) == 3 else np.nan
             L.append(f"| {reg} | {label} | " + " | ".join(f"{x:.1f} mm ({n} el., {a:.0f} deg)" for x, n, a in zip(ws, ns, an)) +
                      f" | {100 * sp:.0f} % |")
+    if os.environ.get("FINAL"):
+        L.append("")
+        L.append("## Past 3.5 %: q by strain window and the strain over the height\n")
+        L.append("q: mean and standard deviation of the raw q = (q_top + q_bottom) / 2 in each window of axial strain. "
+                 "Thirds: the mean -eps_yy of the bottom, middle and top thirds of the element rows at the element "
+                 "snapshot nearest to the strain; top / bottom: their ratio. max |gamma_xy|: of an element at that snapshot.\n")
+        wins = [(0.01, 0.035), (0.035, 0.06), (0.06, 0.08), (0.08, 0.10)]
+        L.append("| mesh | regularization | " + " | ".join(f"q {100 * a:g}-{100 * b:g} % (kPa)" for a, b in wins) +
+                 " | thirds at 4 % | at 7 % | at the end | top / bottom at the end | max abs gamma_xy at the end |")
+        L.append("|---|---|" + "---|" * (len(wins) + 5))
+        for (m, reg), r in runs.items():
+            e = r["c"]["axial_strain"]
+            qw = []
+            for a, b in wins:
+                sel = (e >= a) & (e <= b)
+                qw.append(f"{r['q'][sel].mean() / 1e3:.0f} ± {r['q'][sel].std() / 1e3:.0f}" if sel.any() else "-")
+            el = read_csv(os.path.join(run_dir(m, reg), "elements.csv"))
+            steps = np.unique(el["step"])
+            strain_of = {st: el["axial_strain"][el["step"] == st][0] for st in steps}
+            ny = int(el["row"].max())
+            thirds = []
+            for target in [0.04, 0.07, strain_of[steps[-1]]]:
+                st = min(steps, key=lambda x: abs(strain_of[x] - target))
+                sel = el["step"] == st
+                rows_ = el["row"][sel]
+                v = -el["eps_yy"][sel]
+                th = [v[(rows_ > k * ny / 3) & (rows_ <= (k + 1) * ny / 3)].mean() for k in range(3)]
+                thirds.append(th)
+            last = el["step"] == steps[-1]
+            L.append(f"| {m} | {reg} | " + " | ".join(qw) + " | " +
+                     " | ".join(" / ".join(f"{100 * x:.1f}" for x in th) for th in thirds) +
+                     f" | {thirds[-1][2] / thirds[-1][0]:.2f} | {100 * np.abs(el['gamma_xy'][last]).max():.2f} % |")
     L.append("")
     L.append("PLACEHOLDER_DISCUSSION\n")
     text = "\n".join(L)
-    md = os.path.join(RES, "fem_dem_biaxial.md")
+    md = os.path.join(RES, f"fem_dem_biaxial{TAG}.md")
     # keep a hand-written discussion (between the markers) across re-analyses
     if os.path.exists(md):
         old = open(md).read()

@@ -1,0 +1,42 @@
+#!/bin/bash
+# FEM x DEM example (d) carried past 3.5 %: the six runs of prm/fem_dem_biaxial.prm (coarse / medium /
+# fine x local / nonlocal) at the same rate and time step to a larger axial strain (default 10 %, where
+# the pure-DEM 200-grain cell has softened by about a quarter: results/dem_cell_size_softening.md), two at a time,
+# then the analysis of scripts/fem_dem_biaxial.py with its post-peak strains extended.
+#   bash scripts/fem_dem_biaxial_long.sh            # FINAL=0.10 JOBS=2 OUT=out-fem-dem/biaxial_long TAG=_long
+#   ANALYSE_ONLY=1 bash scripts/fem_dem_biaxial_long.sh
+#   SLOW=9: the loading time x9 (a ninth of the prm's rate, same mass scaling and time step; the output
+#   intervals x9 too); MESHES="coarse": only these meshes (the others are left out of the tables).
+# The committed sets (session 18): MESHES=coarse (the prm's rate), and MESHES="coarse medium" SLOW=9
+# OUT=out-fem-dem/biaxial_long_slow9 TAG=_long_slow9 (about 26 min for the coarse pair and 55 min for the medium
+# pair, two runs at a time; the fine pair, not run, would take about 1.5 h more).
+set -euo pipefail
+B=${BUILD:-build}
+FD=$B/source/femdem/fracas-femdem
+FINAL=${FINAL:-0.10}
+JOBS=${JOBS:-2}
+OUT=${OUT:-out-fem-dem/biaxial_long}
+TAG=${TAG:-_long}
+SLOW=${SLOW:-1}
+MESHES=${MESHES:-coarse medium fine}
+# the prm's rate is 3.5 % in 0.3 s; SLOW divides it
+LT=$(/usr/bin/python3 -c "print('%.6g' % ($SLOW * 0.3 * $FINAL / 0.035))")
+S="Scene/Fem dem biaxial"
+mkdir -p "$OUT"
+if [ -z "${ANALYSE_ONLY:-}" ]; then
+  for mesh in $MESHES; do for reg in local nonlocal; do
+    d="$OUT/${mesh}_${reg}"
+    if [ -f "$d/summary.json" ]; then echo "$mesh $reg: done before, kept"; continue; fi
+    mkdir -p "$d"
+    model=rve-driven; [ "$reg" = nonlocal ] && model="nonlocal strain increment"
+    ( t0=$(date +%s.%N)
+      OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive nice -n 10 "$FD" prm/fem_dem_biaxial.prm --output-dir "$d" \
+        --set "$S/Mesh=$mesh" --set "$S/Regularization=$reg" --set "Material model/Model name=$model" \
+        --set "$S/Final axial strain=$FINAL" --set "$S/Loading time=$LT" \
+        --set "$S/Output interval=$((5 * SLOW))" --set "$S/Element output interval=$((25 * SLOW))" > "$d/log" 2>&1 || echo "rc $?" >> "$d/log"
+      echo "$(date +%s.%N) - $t0" | bc > "$d/time"; echo "$mesh $reg done" ) &
+    while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do sleep 5; done
+  done; done
+  wait
+fi
+MESHES="$MESHES" OUT="$OUT" TAG="$TAG" FINAL="$FINAL" PRODUCER="MESHES=\"$MESHES\" SLOW=$SLOW FINAL=$FINAL OUT=$OUT TAG=$TAG bash scripts/fem_dem_biaxial_long.sh" /usr/bin/python3 scripts/fem_dem_biaxial.py --analyse
