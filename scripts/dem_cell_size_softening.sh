@@ -14,7 +14,8 @@ SEEDS=${SEEDS:-3}
 JOBS=${JOBS:-2}
 FINAL=${FINAL:-0.12}
 export OMP_WAIT_POLICY=passive
-mkdir -p "$OUT" results
+RES=${RES:-results}
+mkdir -p "$OUT" "$RES"
 run_one() {
   local n=$1 seed=$2 d="$OUT/n${1}_s${2}"
   mkdir -p "$d/pack" "$d/biaxial"
@@ -63,11 +64,11 @@ subsection Scene
 end
 PRM
   local t0=$(date +%s.%N)
-  nice $LAB "$d/pack.prm" "$d/pack" > "$d/pack/log" 2>&1
+  nice $LAB "$d/pack.prm" "$d/pack" > "$d/pack/log" 2>&1 || { echo "n=$n seed=$seed: packing failed ($d/pack/log)" >&2; return 1; }
   local t1=$(date +%s.%N)
-  nice $LAB "$d/biaxial.prm" "$d/biaxial" > "$d/biaxial/log" 2>&1
+  nice $LAB "$d/biaxial.prm" "$d/biaxial" > "$d/biaxial/log" 2>&1 || { echo "n=$n seed=$seed: biaxial failed ($d/biaxial/log)" >&2; return 1; }
   local t2=$(date +%s.%N)
-  echo "{\"grains\": $n, \"seed\": $seed, \"pack_s\": $(echo "$t1 - $t0" | bc), \"biaxial_s\": $(echo "$t2 - $t1" | bc)}" > "$d/timing.json"
+  echo "{\"grains\": $n, \"seed\": $seed, \"pack_s\": $(/usr/bin/python3 -c "print($t1 - $t0)"), \"biaxial_s\": $(/usr/bin/python3 -c "print($t2 - $t1)")}" > "$d/timing.json"
   echo "done n=$n seed=$seed"
 }
 if [ -z "${PLOT_ONLY:-}" ]; then
@@ -77,4 +78,4 @@ if [ -z "${PLOT_ONLY:-}" ]; then
   done; done
   wait
 fi
-/usr/bin/python3 scripts/dem_cell_size_softening.py "$OUT" results
+/usr/bin/python3 scripts/dem_cell_size_softening.py "$OUT" "$RES"

@@ -34,7 +34,7 @@ if [ -z "${ANALYSE_ONLY:-}" ]; then
         --set "$S/Mesh=$mesh" --set "$S/Regularization=$reg" --set "Material model/Model name=$model" \
         --set "$S/Final axial strain=$FINAL" --set "$S/Loading time=$LT" \
         --set "$S/Output interval=$((5 * SLOW))" --set "$S/Element output interval=$((25 * SLOW))" > "$d/log" 2>&1 || echo "rc $?" >> "$d/log"
-      echo "$(date +%s.%N) - $t0" | bc > "$d/time"; echo "$mesh $reg done" ) &
+      /usr/bin/python3 -c "print(round($(date +%s.%N) - $t0, 1))" > "$d/time"; echo "$mesh $reg done" ) &
     while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do sleep 5; done
   done; done
   wait

@@ -19,7 +19,8 @@ JOBS=${JOBS:-2}
 OUT=${OUT:-out-fem-dem/biaxial_rate}
 S="Scene/Fem dem biaxial"
 D="Material model/Rve-driven/RVE 1/DEM"
-mkdir -p "$OUT"
+RES=${RES:-results}
+mkdir -p "$OUT" "$RES"
 if [ -z "${ANALYSE_ONLY:-}" ]; then
   for c in $CASES; do
     d="$OUT/coarse_local_$c"
@@ -38,9 +39,9 @@ if [ -z "${ANALYSE_ONLY:-}" ]; then
         --set "$S/Final axial strain=$FINAL" --set "$S/Loading time=$LT" \
         --set "$S/Element output interval=$((25 * k))" --set "$S/Output interval=$((5 * k))" "${extra[@]}" > "$d/log" 2>&1 \
         || echo "rc $?" >> "$d/log"
-      echo "$(date +%s.%N) - $t0" | bc > "$d/time"; echo "$c done" ) &
+      /usr/bin/python3 -c "print(round($(date +%s.%N) - $t0, 1))" > "$d/time"; echo "$c done" ) &
     while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do sleep 5; done
   done
   wait
 fi
-/usr/bin/python3 scripts/fem_dem_biaxial_rate.py "$OUT" results $CASES
+/usr/bin/python3 scripts/fem_dem_biaxial_rate.py "$OUT" "$RES" $CASES
