@@ -287,6 +287,7 @@ def write_md(runs, spreads, strains):
              f"numbers: `results/fem_dem_biaxial{TAG}.csv`, curves: `results/fem_dem_biaxial{TAG}_curves.csv`, plots: "
              f"`results/fem_dem_biaxial{TAG}.png` (q against axial strain), `results/fem_dem_biaxial{TAG}_contours.png` "
              "(compressive vertical strain per element).\n")
+    L.append("PLACEHOLDER_SESSIONS")
     any_run = next(iter(runs.values()))
     mt = any_run["s"]["metrics"]
     L.append("## Set-up\n")
@@ -417,6 +418,13 @@ def write_md(runs, spreads, strains):
             disc = old[old.index("<!-- discussion -->"):old.index("<!-- /discussion -->") + len("<!-- /discussion -->")]
             text = text.replace("PLACEHOLDER_DISCUSSION", disc)
     text = text.replace("PLACEHOLDER_DISCUSSION", "<!-- discussion -->\n(discussion to be written)\n<!-- /discussion -->")
+    # and the hand-written sections of later sessions (between their markers), above the set-up
+    sessions = ""
+    if os.path.exists(md):
+        old = open(md).read()
+        if "<!-- sessions -->" in old:
+            sessions = old[old.index("<!-- sessions -->"):old.index("<!-- /sessions -->") + len("<!-- /sessions -->")] + "\n\n"
+    text = text.replace("PLACEHOLDER_SESSIONS\n", sessions)
     open(md, "w").write(text + "\n")
     print(text)
 
