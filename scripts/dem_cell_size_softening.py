@@ -13,6 +13,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from fem_dem_biaxial import smooth  # noqa: E402
+
 out, res = sys.argv[1], sys.argv[2]
 try:
     commit = subprocess.check_output(["git", "rev-parse", "--short", "HEAD"], text=True).strip()
@@ -28,14 +31,6 @@ def load(path):
     z = np.array([float(r["coordination"]) for r in rows])
     return eps, q, n, z
 
-def moving(x, k=5):
-    if len(x) < k:
-        return x.copy()
-    c = np.convolve(x, np.ones(k) / k, mode="same")
-    c[: k // 2] = x[: k // 2]
-    c[-(k // 2):] = x[-(k // 2):]
-    return c
-
 runs = []
 for d in sorted(glob.glob(os.path.join(out, "n*_s*"))):
     f = os.path.join(d, "biaxial", "dem_biaxial.csv")
@@ -45,7 +40,7 @@ for d in sorted(glob.glob(os.path.join(out, "n*_s*"))):
     with open(os.path.join(d, "timing.json")) as tf:
         t = json.load(tf)
     eps, q, n, z = load(f)
-    qs = moving(q)
+    qs = smooth(q)
     ip = int(np.argmax(qs))
     band = (eps >= 0.09) & (eps <= 0.12)
     q_res = float(np.mean(q[band])) if band.any() else float("nan")
@@ -53,8 +48,7 @@ for d in sorted(glob.glob(os.path.join(out, "n*_s*"))):
     runs.append(dict(grains=t["grains"], seed=t["seed"], eps=eps, q=q, qs=qs, n=n, z=z,
                      peak_q_kPa=qs[ip] / 1e3, strain_at_peak=eps[ip], q_2_4_kPa=float(np.mean(q[mid])) / 1e3,
                      q_res_kPa=q_res / 1e3, softening=1 - q_res / qs[ip], porosity_0=n[0], porosity_end=n[-1],
-                     final_strain=eps[-1], pack_s=t["pack_s"], biaxial_s=t["biaxial_s"],
-                     cell_mm=0.0))
+                     final_strain=eps[-1], pack_s=t["pack_s"], biaxial_s=t["biaxial_s"]))
     st = os.path.join(d, "biaxial", "summary.json")
     try:
         with open(st) as sf:

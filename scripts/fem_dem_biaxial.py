@@ -105,6 +105,18 @@ def smooth(y, n=5):
     return np.convolve(p, k, mode="valid")
 
 
+def row_means(el, target=None):
+    """The element snapshot nearest to axial strain `target` (None: the last one): its strain and the mean -eps_yy of each element
+    row, bottom first (used by the past-3.5 % table and by scripts/fem_dem_biaxial_rate.py)."""
+    steps = np.unique(el["step"])
+    strain_of = {st: el["axial_strain"][el["step"] == st][0] for st in steps}
+    st = steps[-1] if target is None else min(steps, key=lambda x: abs(strain_of[x] - target))
+    sel = el["step"] == st
+    rows = el["row"][sel]
+    v = -el["eps_yy"][sel]
+    return strain_of[st], np.array([v[rows == j].mean() for j in range(1, int(rows.max()) + 1)])
+
+
 def band(el, peak_strain):
     """Band of the increment of -eps_yy from the snapshot at the peak to the last one."""
     steps = np.unique(el["step"])
@@ -177,7 +189,7 @@ def analyse():
             ip = int(np.argmax(qs))
             wall = float(open(os.path.join(d, "time")).read()) if os.path.exists(os.path.join(d, "time")) else s["timers"]["wall_s"]
             b, field = band(el, c["axial_strain"][ip])
-            runs[(mesh, reg)] = dict(nx=nx, ny=ny, s=s, c=c, q=q, qs=qs, peak_q=qs[ip], peak_strain=c["axial_strain"][ip],
+            runs[(mesh, reg)] = dict(nx=nx, ny=ny, s=s, c=c, el=el, q=q, qs=qs, peak_q=qs[ip], peak_strain=c["axial_strain"][ip],
                                      band=b, field=field, wall=wall)
     if not runs:
         print("no runs found in", OUT)
@@ -257,7 +269,7 @@ def analyse():
                     ax.set_title(f"{m} {reg}: not run", fontsize=8)
                     continue
                 r = runs[(m, reg)]
-                el = read_csv(os.path.join(run_dir(m, reg), "elements.csv"))
+                el = r["el"]
                 last = el["step"] == el["step"].max()
                 x, y, d, nx_, ny_, e_last = r["field"]
                 if what == "total":
@@ -391,19 +403,13 @@ def write_md(runs, spreads, strains):
             for a, b in wins:
                 sel = (e >= a) & (e <= b)
                 qw.append(f"{r['q'][sel].mean() / 1e3:.0f} ± {r['q'][sel].std() / 1e3:.0f}" if sel.any() else "-")
-            el = read_csv(os.path.join(run_dir(m, reg), "elements.csv"))
-            steps = np.unique(el["step"])
-            strain_of = {st: el["axial_strain"][el["step"] == st][0] for st in steps}
-            ny = int(el["row"].max())
+            el = r["el"]
             thirds = []
-            for target in [0.04, 0.07, strain_of[steps[-1]]]:
-                st = min(steps, key=lambda x: abs(strain_of[x] - target))
-                sel = el["step"] == st
-                rows_ = el["row"][sel]
-                v = -el["eps_yy"][sel]
-                th = [v[(rows_ > k * ny / 3) & (rows_ <= (k + 1) * ny / 3)].mean() for k in range(3)]
-                thirds.append(th)
-            last = el["step"] == steps[-1]
+            for target in [0.04, 0.07, None]:
+                _, prof = row_means(el, target)
+                rows_ = np.arange(1, len(prof) + 1)
+                thirds.append([prof[(rows_ > k * len(prof) / 3) & (rows_ <= (k + 1) * len(prof) / 3)].mean() for k in range(3)])
+            last = el["step"] == el["step"].max()
             L.append(f"| {m} | {reg} | " + " | ".join(qw) + " | " +
                      " | ".join(" / ".join(f"{100 * x:.1f}" for x in th) for th in thirds) +
                      f" | {thirds[-1][2] / thirds[-1][0]:.2f} | {100 * np.abs(el['gamma_xy'][last]).max():.2f} % |")

@@ -8,33 +8,22 @@
 #   SLOW=9: the loading time x9 (a ninth of the prm's rate, same mass scaling and time step; the output
 #   intervals x9 too); MESHES="coarse": only these meshes (the others are left out of the tables).
 # The committed sets (session 18): MESHES=coarse (the prm's rate), and MESHES="coarse medium" SLOW=9
-# OUT=out-fem-dem/biaxial_long_slow9 TAG=_long_slow9 (about 26 min for the coarse pair and 55 min for the medium
-# pair, two runs at a time; the fine pair, not run, would take about 1.5 h more).
+# OUT=out-fem-dem/biaxial_long_slow9 TAG=_long_slow9 (about 26 min for the coarse pair and 65 min for the medium
+# pair, two runs at a time on a shared machine; the fine pair, not run, would take about 2 h more).
 set -euo pipefail
-B=${BUILD:-build}
-FD=$B/source/femdem/fracas-femdem
+source scripts/fem_dem_biaxial_lib.sh
 FINAL=${FINAL:-0.10}
 JOBS=${JOBS:-2}
 OUT=${OUT:-out-fem-dem/biaxial_long}
 TAG=${TAG:-_long}
 SLOW=${SLOW:-1}
 MESHES=${MESHES:-coarse medium fine}
-# the prm's rate is 3.5 % in 0.3 s; SLOW divides it
-LT=$(/usr/bin/python3 -c "print('%.6g' % ($SLOW * 0.3 * $FINAL / 0.035))")
-S="Scene/Fem dem biaxial"
 mkdir -p "$OUT"
 if [ -z "${ANALYSE_ONLY:-}" ]; then
   for mesh in $MESHES; do for reg in local nonlocal; do
     d="$OUT/${mesh}_${reg}"
     if [ -f "$d/summary.json" ]; then echo "$mesh $reg: done before, kept"; continue; fi
-    mkdir -p "$d"
-    model=rve-driven; [ "$reg" = nonlocal ] && model="nonlocal strain increment"
-    ( t0=$(date +%s.%N)
-      OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive nice -n 10 "$FD" prm/fem_dem_biaxial.prm --output-dir "$d" \
-        --set "$S/Mesh=$mesh" --set "$S/Regularization=$reg" --set "Material model/Model name=$model" \
-        --set "$S/Final axial strain=$FINAL" --set "$S/Loading time=$LT" \
-        --set "$S/Output interval=$((5 * SLOW))" --set "$S/Element output interval=$((25 * SLOW))" > "$d/log" 2>&1 || echo "rc $?" >> "$d/log"
-      /usr/bin/python3 -c "print(round($(date +%s.%N) - $t0, 1))" > "$d/time"; echo "$mesh $reg done" ) &
+    ( biaxial_run "$d" "$mesh" "$reg" "$FINAL" "$SLOW"; echo "$mesh $reg done" ) &
     while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do sleep 5; done
   done; done
   wait

@@ -11,7 +11,7 @@ wall time. Writes RES/fem_dem_biaxial_rate.csv (one row per run), RES/fem_dem_bi
 RES/fem_dem_biaxial_rate.png; DEM steps per point and 1 % of axial strain measure the relaxation the cells get.
 Usage: fem_dem_biaxial_rate.py OUT RES case1 case2 ...
 """
-import csv, glob, json, os, subprocess, sys
+import csv, json, os, subprocess, sys
 import numpy as np
 import matplotlib
 matplotlib.use("Agg")
@@ -22,15 +22,8 @@ commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=
 P0 = 416e3
 
 
-def read(path):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
-
-
-def smooth(y, n=5):
-    p = np.pad(y, (n // 2, n // 2), mode="edge")
-    return np.convolve(p, np.ones(n) / n, mode="valid")
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from fem_dem_biaxial import read_csv as read, row_means, smooth  # noqa: E402
 
 
 runs, prof_rows = [], []
@@ -44,20 +37,15 @@ for k in cases:
     el = read(os.path.join(d, "elements.csv"))
     q = 0.5 * (c["q_top"] + c["q_bottom"])
     qs = smooth(q)
-    steps = np.unique(el["step"])
-    strain_of = {st: el["axial_strain"][el["step"] == st][0] for st in steps}
-    ny = int(el["row"].max())
     profiles = {}
-    for target in [0.01, 0.02, 0.03, 0.04, strain_of[steps[-1]]]:
-        st = min(steps, key=lambda x: abs(strain_of[x] - target))
-        m = el["step"] == st
-        prof = np.array([np.mean(-el["eps_yy"][m][el["row"][m] == j]) for j in range(1, ny + 1)])
-        profiles[round(strain_of[st], 4)] = prof
+    for target in [0.01, 0.02, 0.03, 0.04, None]:
+        e_snap, prof = row_means(el, target)
+        profiles[round(e_snap, 4)] = prof
         for j, v in enumerate(prof):
-            prof_rows.append([k, f"{strain_of[st]:.5g}", j + 1, f"{v:.6g}"])
-    last = profiles[round(strain_of[steps[-1]], 4)]
+            prof_rows.append([k, f"{e_snap:.5g}", j + 1, f"{v:.6g}"])
+    last = profiles[max(profiles)]
     grad = (last[-3:].mean() - last[:3].mean()) / last.mean()
-    ml = el["step"] == steps[-1]
+    ml = el["step"] == el["step"].max()
     wall = float(open(os.path.join(d, "time")).read())
     late = c["axial_strain"] >= 0.02
     runs.append(dict(case=k, loading_time=s["loading_time"], axial_periods=s["loading_time_in_axial_periods"],

@@ -11,13 +11,11 @@
 #   bash scripts/fem_dem_biaxial_rate.sh     # CASES="slow1 slow3 ..." FINAL=0.04 JOBS=2 OUT=out-fem-dem/biaxial_rate
 #   ANALYSE_ONLY=1 bash scripts/fem_dem_biaxial_rate.sh
 set -euo pipefail
-B=${BUILD:-build}
-FD=$B/source/femdem/fracas-femdem
+source scripts/fem_dem_biaxial_lib.sh
 FINAL=${FINAL:-0.04}
 CASES=${CASES:-slow1 slow3 slow9 slow9_apply2_min2 slow1_min180}
 JOBS=${JOBS:-2}
 OUT=${OUT:-out-fem-dem/biaxial_rate}
-S="Scene/Fem dem biaxial"
 D="Material model/Rve-driven/RVE 1/DEM"
 RES=${RES:-results}
 mkdir -p "$OUT" "$RES"
@@ -25,21 +23,13 @@ if [ -z "${ANALYSE_ONLY:-}" ]; then
   for c in $CASES; do
     d="$OUT/coarse_local_$c"
     if [ -f "$d/summary.json" ]; then echo "$c: done before, kept"; continue; fi
-    mkdir -p "$d"
     k=${c#slow}; k=${k%%_*}
     extra=()
     case $c in
       *_apply2_min2) extra=(--set "$D/Apply steps=2" --set "$D/Minimum relaxation steps=2") ;;
       *_min180) extra=(--set "$D/Minimum relaxation steps=180") ;;
     esac
-    LT=$(/usr/bin/python3 -c "print('%.6g' % ($k * 0.3 * $FINAL / 0.035))")
-    ( t0=$(date +%s.%N)
-      OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive nice -n 10 "$FD" prm/fem_dem_biaxial.prm --output-dir "$d" \
-        --set "$S/Mesh=coarse" --set "$S/Regularization=local" --set "Material model/Model name=rve-driven" \
-        --set "$S/Final axial strain=$FINAL" --set "$S/Loading time=$LT" \
-        --set "$S/Element output interval=$((25 * k))" --set "$S/Output interval=$((5 * k))" "${extra[@]}" > "$d/log" 2>&1 \
-        || echo "rc $?" >> "$d/log"
-      /usr/bin/python3 -c "print(round($(date +%s.%N) - $t0, 1))" > "$d/time"; echo "$c done" ) &
+    ( biaxial_run "$d" coarse local "$FINAL" "$k" "${extra[@]}"; echo "$c done" ) &
     while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do sleep 5; done
   done
   wait
