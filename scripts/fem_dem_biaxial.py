@@ -413,6 +413,24 @@ def write_md(runs, spreads, strains):
             L.append(f"| {m} | {reg} | " + " | ".join(qw) + " | " +
                      " | ".join(" / ".join(f"{100 * x:.1f}" for x in th) for th in thirds) +
                      f" | {thirds[-1][2] / thirds[-1][0]:.2f} | {100 * np.abs(el['gamma_xy'][last]).max():.2f} % |")
+        if len(MESHES) >= 2:
+            L.append("")
+            L.append("Spread of those window means across the meshes, (max - min) / mean:\n")
+            L.append("| regularization | " + " | ".join(f"{100 * a:g}-{100 * b:g} %" for a, b in wins[1:]) +
+                     " | mean past 3.5 % |")
+            L.append("|---|" + "---|" * len(wins))
+            for reg in REGS:
+                sp = []
+                for a, b in wins[1:]:
+                    v = []
+                    for m, _, _ in MESHES:
+                        if (m, reg) in runs:
+                            r = runs[(m, reg)]
+                            sel = (r["c"]["axial_strain"] >= a) & (r["c"]["axial_strain"] <= b)
+                            if sel.any():
+                                v.append(r["q"][sel].mean())
+                    sp.append((max(v) - min(v)) / np.mean(v) if len(v) == len(MESHES) else np.nan)
+                L.append(f"| {reg} | " + " | ".join(f"{100 * x:.1f} %" for x in sp) + f" | {100 * np.mean(sp):.1f} % |")
     L.append("")
     L.append("PLACEHOLDER_DISCUSSION\n")
     text = "\n".join(L)
