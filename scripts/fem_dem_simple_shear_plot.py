@@ -205,8 +205,12 @@ for r in np.nonzero(band_g)[0]:
     ax[1, 0].axhspan(r * hy * 1e3, (r + 1) * hy * 1e3, color="0.9")
 ax[1, 0].set_xlabel("porosity (row average)"); ax[1, 0].set_ylabel("height (mm)"); ax[1, 0].legend(fontsize=8)
 ax[1, 0].set_title("porosity profile (Fig. 2.14a)")
+drawn = set()  # two target strains can share the nearest snapshot: draw it (and its legend entry) once
 for k, gt in enumerate([0.005, 0.015, 0.04, PROFILE_STRAIN]):
     st = min(steps, key=lambda x: abs(g_of[x] - gt))
+    if st in drawn:
+        continue
+    drawn.add(st)
     ax[1, 1].semilogx(rows_avg(at_step(st), "gamma_xy") * 100, y * 1e3, "o-", ms=3, color="C%d" % k,
                       label="gamma = %.1f %%" % (g_of[st] * 100))
 if ctrl:
