@@ -117,6 +117,19 @@ def row_means(el, target=None):
     return strain_of[st], np.array([v[rows == j].mean() for j in range(1, int(rows.max()) + 1)])
 
 
+WINDOWS = [(0.01, 0.035), (0.035, 0.06), (0.06, 0.08), (0.08, 0.10)]  # of axial strain, for runs past 3.5 %
+
+
+def window_stats(c, q, wins=WINDOWS):
+    """Mean and standard deviation of q in each window of axial strain (None where the run has no sample)."""
+    e = c["axial_strain"]
+    out = []
+    for a, b in wins:
+        sel = (e >= a) & (e <= b)
+        out.append((q[sel].mean(), q[sel].std()) if sel.any() else None)
+    return out
+
+
 def band(el, peak_strain):
     """Band of the increment of -eps_yy from the snapshot at the peak to the last one."""
     steps = np.unique(el["step"])
@@ -292,7 +305,9 @@ def analyse():
 def write_md(runs, spreads, strains):
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
     L = []
-    L.append("# FEM x DEM example (d): plane-strain biaxial compression, local against nonlocal, three meshes\n")
+    names = [m for m, _, _ in MESHES]
+    meshes_title = "three meshes" if len(names) == 3 else (" and ".join(names) + (" meshes" if len(names) > 1 else " mesh only"))
+    L.append(f"# FEM x DEM example (d): plane-strain biaxial compression, local against nonlocal, {meshes_title}\n")
     out_rel = os.path.relpath(OUT, ROOT)
     L.append(f"Seed §2.3.5 (Figs. 2.15-2.19). Produced by `{PRODUCER}` at commit "
              f"`{commit}` (the runs of `prm/fem_dem_biaxial.prm`, outputs in `{out_rel}/`); "
@@ -393,16 +408,12 @@ def write_md(runs, spreads, strains):
         L.append("q: mean and standard deviation of the raw q = (q_top + q_bottom) / 2 in each window of axial strain. "
                  "Thirds: the mean -eps_yy of the bottom, middle and top thirds of the element rows at the element "
                  "snapshot nearest to the strain; top / bottom: their ratio. max |gamma_xy|: of an element at that snapshot.\n")
-        wins = [(0.01, 0.035), (0.035, 0.06), (0.06, 0.08), (0.08, 0.10)]
+        wins = WINDOWS
         L.append("| mesh | regularization | " + " | ".join(f"q {100 * a:g}-{100 * b:g} % (kPa)" for a, b in wins) +
                  " | thirds at 4 % | at 7 % | at the end | top / bottom at the end | max abs gamma_xy at the end |")
         L.append("|---|---|" + "---|" * (len(wins) + 5))
         for (m, reg), r in runs.items():
-            e = r["c"]["axial_strain"]
-            qw = []
-            for a, b in wins:
-                sel = (e >= a) & (e <= b)
-                qw.append(f"{r['q'][sel].mean() / 1e3:.0f} ± {r['q'][sel].std() / 1e3:.0f}" if sel.any() else "-")
+            qw = [f"{x[0] / 1e3:.0f} ± {x[1] / 1e3:.0f}" if x else "-" for x in window_stats(r["c"], r["q"])]
             el = r["el"]
             thirds = []
             for target in [0.04, 0.07, None]:
@@ -420,17 +431,39 @@ def write_md(runs, spreads, strains):
                      " | mean past 3.5 % |")
             L.append("|---|" + "---|" * len(wins))
             for reg in REGS:
+                ws = [window_stats(runs[(m, reg)]["c"], runs[(m, reg)]["q"])[1:] for m, _, _ in MESHES if (m, reg) in runs]
                 sp = []
-                for a, b in wins[1:]:
-                    v = []
-                    for m, _, _ in MESHES:
-                        if (m, reg) in runs:
-                            r = runs[(m, reg)]
-                            sel = (r["c"]["axial_strain"] >= a) & (r["c"]["axial_strain"] <= b)
-                            if sel.any():
-                                v.append(r["q"][sel].mean())
+                for k in range(len(wins) - 1):
+                    v = [w[k][0] for w in ws if w[k]]
                     sp.append((max(v) - min(v)) / np.mean(v) if len(v) == len(MESHES) else np.nan)
                 L.append(f"| {reg} | " + " | ".join(f"{100 * x:.1f} %" for x in sp) + f" | {100 * np.mean(sp):.1f} % |")
+        reps = [x.split(":") for x in os.environ.get("REPEATS", "").split()]
+        if reps:
+            L.append("")
+            L.append("### The scatter of one run: a repeat with a perturbed time step\n")
+            L.append("The same run again with the coarse time step set a little below the automatic 0.9 x critical "
+                     "(`Scene/Fem dem biaxial/Time step`). The response of a DEM cell is chaotic, so this perturbation "
+                     "gives another realization of the cells' slip events. |difference| / mean of the two window means; a "
+                     "spread across meshes below it cannot be told from the scatter of one run.\n")
+            L.append("| run | dt original / repeat (ms) | peak q original / repeat (kPa) | " +
+                     " | ".join(f"q {100 * a:g}-{100 * b:g} %: original / repeat (kPa), difference" for a, b in wins) +
+                     " | mean difference past 3.5 % |")
+            L.append("|---|---|---|" + "---|" * (len(wins) + 1))
+            for m, reg, d in reps:
+                if (m, reg) not in runs or not os.path.exists(os.path.join(d, "summary.json")):
+                    L.append(f"| {m} {reg} | repeat in {d} not found or not finished |" + " - |" * (len(wins) + 2))
+                    continue
+                r = runs[(m, reg)]
+                c = read_csv(os.path.join(d, "biaxial.csv"))
+                q = 0.5 * (c["q_top"] + c["q_bottom"])
+                dt_rep = json.load(open(os.path.join(d, "summary.json")))["metrics"]["time_step"]
+                a0, a1 = window_stats(r["c"], r["q"]), window_stats(c, q)
+                diffs = [abs(x[0] - y[0]) / (0.5 * (x[0] + y[0])) if x and y else np.nan for x, y in zip(a0, a1)]
+                cells = [f"{x[0] / 1e3:.0f} / {y[0] / 1e3:.0f}, {100 * dd:.1f} %" if x and y else "-"
+                         for x, y, dd in zip(a0, a1, diffs)]
+                L.append(f"| {m} {reg} | {1e3 * r['s']['metrics']['time_step']:.3f} / {1e3 * dt_rep:.3f} | "
+                         f"{r['peak_q'] / 1e3:.0f} / {np.max(smooth(q)) / 1e3:.0f} | " + " | ".join(cells) +
+                         f" | {100 * np.nanmean(diffs[1:]):.1f} % |")
     L.append("")
     L.append("PLACEHOLDER_DISCUSSION\n")
     text = "\n".join(L)

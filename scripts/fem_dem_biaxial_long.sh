@@ -7,6 +7,9 @@
 #   ANALYSE_ONLY=1 bash scripts/fem_dem_biaxial_long.sh
 #   SLOW=9: the loading time x9 (a ninth of the prm's rate, same mass scaling and time step; the output
 #   intervals x9 too); MESHES="coarse": only these meshes (the others are left out of the tables).
+#   REPEAT="coarse:local:0.655e-3": a repeat of that run with this coarse time step (s), in
+#   $OUT/repeat_coarse_local; the analysis compares its q by strain window with the original's (the scatter
+#   of one run, against which the spreads across meshes are read).
 # The committed sets (session 18): MESHES=coarse (the prm's rate), and MESHES="coarse medium" SLOW=9
 # OUT=out-fem-dem/biaxial_long_slow9 TAG=_long_slow9 (about 26 min for the coarse pair and 65 min for the medium
 # pair, two runs at a time on a shared machine; the fine pair, not run, would take about 2 h more).
@@ -18,6 +21,7 @@ OUT=${OUT:-out-fem-dem/biaxial_long}
 TAG=${TAG:-_long}
 SLOW=${SLOW:-1}
 MESHES=${MESHES:-coarse medium fine}
+REPEAT=${REPEAT:-}
 mkdir -p "$OUT"
 if [ -z "${ANALYSE_ONLY:-}" ]; then
   for mesh in $MESHES; do for reg in local nonlocal; do
@@ -26,6 +30,16 @@ if [ -z "${ANALYSE_ONLY:-}" ]; then
     ( biaxial_run "$d" "$mesh" "$reg" "$FINAL" "$SLOW"; echo "$mesh $reg done" ) &
     while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do sleep 5; done
   done; done
+  for rep in $REPEAT; do
+    IFS=: read -r mesh reg dt <<< "$rep"
+    d="$OUT/repeat_${mesh}_${reg}"
+    if [ -f "$d/summary.json" ]; then echo "repeat $mesh $reg: done before, kept"; continue; fi
+    ( biaxial_run "$d" "$mesh" "$reg" "$FINAL" "$SLOW" --set "Scene/Fem dem biaxial/Time step=$dt"; echo "repeat $mesh $reg done" ) &
+    while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do sleep 5; done
+  done
   wait
 fi
-MESHES="$MESHES" OUT="$OUT" TAG="$TAG" FINAL="$FINAL" PRODUCER="MESHES=\"$MESHES\" SLOW=$SLOW FINAL=$FINAL OUT=$OUT TAG=$TAG bash scripts/fem_dem_biaxial_long.sh" /usr/bin/python3 scripts/fem_dem_biaxial.py --analyse
+REPEATS=""
+for rep in $REPEAT; do IFS=: read -r mesh reg dt <<< "$rep"; REPEATS="$REPEATS $mesh:$reg:$OUT/repeat_${mesh}_${reg}"; done
+PRODUCER="MESHES=\"$MESHES\" SLOW=$SLOW FINAL=$FINAL OUT=$OUT TAG=$TAG${REPEAT:+ REPEAT=\"$REPEAT\"} bash scripts/fem_dem_biaxial_long.sh"
+MESHES="$MESHES" OUT="$OUT" TAG="$TAG" FINAL="$FINAL" REPEATS="$REPEATS" PRODUCER="$PRODUCER" /usr/bin/python3 scripts/fem_dem_biaxial.py --analyse
