@@ -5,6 +5,9 @@
 # Writes results/dem_cell_size_softening.{csv,png} and a summary table (scripts/dem_cell_size_softening.py).
 # Run from the repository root after building:  bash scripts/dem_cell_size_softening.sh
 #   SIZES="200 500 1000 2000" (default)  JOBS=2  OUT=out-dem/cell_size  PLOT_ONLY=1
+#   INCREMENT=5e-4 (default): the axial strain per quasi-static increment. The reference of the biaxial example (d)
+#   at its own per-step increment (scripts/fem_dem_biaxial_long.sh DEM_REF): SIZES=200 SEEDS=3 INCREMENT=8.57e-6
+#   FINAL=0.10 OUT=out-dem/cell_size_d_increment RES=out-dem/cell_size_d_increment (about 25 s).
 set -euo pipefail
 B=${BUILD:-build}
 LAB=$B/source/dem/fracas-dem-lab
@@ -13,6 +16,7 @@ SIZES=${SIZES:-200 500 1000 2000}
 SEEDS=${SEEDS:-3}
 JOBS=${JOBS:-2}
 FINAL=${FINAL:-0.12}
+INCREMENT=${INCREMENT:-5e-4}
 export OMP_WAIT_POLICY=passive
 RES=${RES:-results}
 mkdir -p "$OUT" "$RES"
@@ -55,7 +59,7 @@ subsection Scene
     set Body damping = 0.0
     set Target pressure = 416e3
     set Maximum relaxation steps = 20000
-    set Strain increment = 5e-4
+    set Strain increment = $INCREMENT
     set Final strain = $FINAL
     set Apply steps = 20
     set Unbalanced force tolerance = 0.01

@@ -130,6 +130,23 @@ def window_stats(c, q, wins=WINDOWS):
     return out
 
 
+def dem_references():
+    """Pure-DEM plane-strain biaxial tests of 200-grain cells (scripts/dem_cell_size_softening.sh) in the directories
+    of DEM_REF (space-separated): {(directory, seed): (axial strain, q = -sigma_yy - p0, porosity, strain increment)}.
+    Seed 3 is the cell of the prm (same generator and parameters: its porosity matches the FEM x DEM cell's)."""
+    refs = {}
+    for base in os.environ.get("DEM_REF", "").split():
+        for d in sorted(os.listdir(os.path.join(ROOT, base))):
+            f = os.path.join(ROOT, base, d, "biaxial", "dem_biaxial.csv")
+            if not (d.startswith("n200_s") and os.path.exists(f)):
+                continue
+            inc = [ln.split("=")[1].strip() for ln in open(os.path.join(ROOT, base, d, "biaxial.prm"))
+                   if ln.strip().startswith("set Strain increment")][0]
+            c = read_csv(f)
+            refs[(base, int(d[len("n200_s"):]))] = (-c["F_yy"], -c["sigma_yy"] - 416e3, c["porosity"][0], inc)
+    return refs
+
+
 def band(el, peak_strain):
     """Band of the increment of -eps_yy from the snapshot at the peak to the last one."""
     steps = np.unique(el["step"])
@@ -260,6 +277,10 @@ def analyse():
             r = runs[(m, reg)]
             ax.plot(100 * r["c"]["axial_strain"], r["q"] / 1e3, color=col, alpha=0.25, lw=0.8)
             ax.plot(100 * r["c"]["axial_strain"], r["qs"] / 1e3, color=col, label=f"{m} {nx}x{ny}")
+        for k, ((_, seed), (e, q, _, inc)) in enumerate((key, v) for key, v in dem_references().items() if key[1] == 3):
+            n = 2 * int(round(0.001 / (e[1] - e[0]))) + 1  # a centred moving mean over about 0.2 % of strain
+            ax.plot(100 * e, smooth(q, n) / 1e3, color=["k", "0.5"][k % 2], ls="--", lw=0.9,
+                    label=f"pure DEM, the prm's cell, increment {inc}")
         for e in strains:
             ax.axvline(100 * e, color="0.85", lw=0.6, zorder=0)
         ax.set_title(f"{reg}" + (f" (R = {1e3 * R:g} mm, l = {1e3 * ELL:g} mm)" if reg == "nonlocal" else ""))
@@ -424,19 +445,36 @@ def write_md(runs, spreads, strains):
             L.append(f"| {m} | {reg} | " + " | ".join(qw) + " | " +
                      " | ".join(" / ".join(f"{100 * x:.1f}" for x in th) for th in thirds) +
                      f" | {thirds[-1][2] / thirds[-1][0]:.2f} | {100 * np.abs(el['gamma_xy'][last]).max():.2f} % |")
+        refs = dem_references()
+        for (base, seed), (e, q, n0, inc) in refs.items():
+            qw = []
+            for a, b in wins:
+                sel = (e >= a) & (e <= b)
+                qw.append(f"{q[sel].mean() / 1e3:.0f} ± {q[sel].std() / 1e3:.0f}" if sel.any() else "-")
+            L.append(f"| pure DEM, 200 grains, seed {seed}{' (the prm cell)' if seed == 3 else ''}, porosity {n0:.5f}, "
+                     f"increment {inc} (`{base}`) | homogeneous | " + " | ".join(qw) + " | - | - | - | - | - |")
+        if refs:
+            L.append("")
+            L.append("The pure-DEM rows: plane-strain biaxial tests of single 200-grain cells (`scripts/dem_cell_size_softening.sh`), "
+                     "q = -sigma_yy - p0 with sigma_xx servo-held at p0, relaxed to I_uf 0.01 per increment of axial strain "
+                     "(the FEM x DEM cells: 0.05, at most 300 steps; at the small increment both give the same curve within "
+                     "its noise). Seed 3 is the prm's cell (porosity "
+                     f"{next(iter(runs.values()))['s']['metrics'].get('porosity', float('nan')):.5f} in the FEM x DEM runs): "
+                     "the response of the specimen if it deformed homogeneously. The increment 8.57e-6 is the axial strain "
+                     "of one coarse time step at this rate.")
         if len(MESHES) >= 2:
             L.append("")
             L.append("Spread of those window means across the meshes, (max - min) / mean:\n")
-            L.append("| regularization | " + " | ".join(f"{100 * a:g}-{100 * b:g} %" for a, b in wins[1:]) +
+            L.append("| regularization | " + " | ".join(f"{100 * a:g}-{100 * b:g} %" for a, b in wins) +
                      " | mean past 3.5 % |")
-            L.append("|---|" + "---|" * len(wins))
+            L.append("|---|" + "---|" * (len(wins) + 1))
             for reg in REGS:
-                ws = [window_stats(runs[(m, reg)]["c"], runs[(m, reg)]["q"])[1:] for m, _, _ in MESHES if (m, reg) in runs]
+                ws = [window_stats(runs[(m, reg)]["c"], runs[(m, reg)]["q"]) for m, _, _ in MESHES if (m, reg) in runs]
                 sp = []
-                for k in range(len(wins) - 1):
+                for k in range(len(wins)):
                     v = [w[k][0] for w in ws if w[k]]
                     sp.append((max(v) - min(v)) / np.mean(v) if len(v) == len(MESHES) else np.nan)
-                L.append(f"| {reg} | " + " | ".join(f"{100 * x:.1f} %" for x in sp) + f" | {100 * np.mean(sp):.1f} % |")
+                L.append(f"| {reg} | " + " | ".join(f"{100 * x:.1f} %" for x in sp) + f" | {100 * np.mean(sp[1:]):.1f} % |")
         reps = [x.split(":") for x in os.environ.get("REPEATS", "").split()]
         if reps:
             L.append("")

@@ -10,6 +10,8 @@
 #   REPEAT="coarse:local:0.655e-3": a repeat of that run with this coarse time step (s), in
 #   $OUT/repeat_coarse_local; the analysis compares its q by strain window with the original's (the scatter
 #   of one run, against which the spreads across meshes are read).
+#   DEM_REF=out-dem/cell_size: add the pure-DEM 200-grain cells of scripts/dem_cell_size_softening.sh (seed 3 is the
+#   prm's cell) to the plot and the window table.
 # The committed sets (session 18): MESHES=coarse (the prm's rate), and MESHES="coarse medium" SLOW=9
 # OUT=out-fem-dem/biaxial_long_slow9 TAG=_long_slow9 (about 26 min for the coarse pair and 65 min for the medium
 # pair, two runs at a time on a shared machine; the fine pair, not run, would take about 2 h more).
@@ -41,5 +43,6 @@ if [ -z "${ANALYSE_ONLY:-}" ]; then
 fi
 REPEATS=""
 for rep in $REPEAT; do IFS=: read -r mesh reg dt <<< "$rep"; REPEATS="$REPEATS $mesh:$reg:$OUT/repeat_${mesh}_${reg}"; done
-PRODUCER="MESHES=\"$MESHES\" SLOW=$SLOW FINAL=$FINAL OUT=$OUT TAG=$TAG${REPEAT:+ REPEAT=\"$REPEAT\"} bash scripts/fem_dem_biaxial_long.sh"
-MESHES="$MESHES" OUT="$OUT" TAG="$TAG" FINAL="$FINAL" REPEATS="$REPEATS" PRODUCER="$PRODUCER" /usr/bin/python3 scripts/fem_dem_biaxial.py --analyse
+PRODUCER="MESHES=\"$MESHES\" SLOW=$SLOW FINAL=$FINAL OUT=$OUT TAG=$TAG${REPEAT:+ REPEAT=\"$REPEAT\"}${DEM_REF:+ DEM_REF=$DEM_REF} bash scripts/fem_dem_biaxial_long.sh"
+MESHES="$MESHES" OUT="$OUT" TAG="$TAG" FINAL="$FINAL" REPEATS="$REPEATS" DEM_REF="${DEM_REF:-}" PRODUCER="$PRODUCER" \
+  /usr/bin/python3 scripts/fem_dem_biaxial.py --analyse
