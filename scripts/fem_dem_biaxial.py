@@ -428,23 +428,28 @@ def write_md(runs, spreads, strains):
         L.append("## Past 3.5 %: q by strain window and the strain over the height\n")
         L.append("q: mean and standard deviation of the raw q = (q_top + q_bottom) / 2 in each window of axial strain. "
                  "Thirds: the mean -eps_yy of the bottom, middle and top thirds of the element rows at the element "
-                 "snapshot nearest to the strain; top / bottom: their ratio. max |gamma_xy|: of an element at that snapshot.\n")
+                 "snapshot nearest to the strain; top / bottom: their ratio. max |gamma_xy|: of an element at that snapshot. "
+                 "Row zigzag: the mean over the interior rows of |p_j - (p_j-1 + p_j+1) / 2| / mean p, p the row means of "
+                 "-eps_yy: a row-by-row alternation, which a smooth field does not have.\n")
         wins = WINDOWS
         L.append("| mesh | regularization | " + " | ".join(f"q {100 * a:g}-{100 * b:g} % (kPa)" for a, b in wins) +
-                 " | thirds at 4 % | at 7 % | at the end | top / bottom at the end | max abs gamma_xy at the end |")
-        L.append("|---|---|" + "---|" * (len(wins) + 5))
+                 " | thirds at 4 % | at 7 % | at the end | top / bottom at the end | max abs gamma_xy at the end | "
+                 "row zigzag at 4 % / 7 % / the end |")
+        L.append("|---|---|" + "---|" * (len(wins) + 6))
         for (m, reg), r in runs.items():
             qw = [f"{x[0] / 1e3:.0f} ± {x[1] / 1e3:.0f}" if x else "-" for x in window_stats(r["c"], r["q"])]
             el = r["el"]
-            thirds = []
+            thirds, zigzag = [], []
             for target in [0.04, 0.07, None]:
                 _, prof = row_means(el, target)
+                zigzag.append(np.mean(np.abs(prof[1:-1] - 0.5 * (prof[:-2] + prof[2:]))) / prof.mean())
                 rows_ = np.arange(1, len(prof) + 1)
                 thirds.append([prof[(rows_ > k * len(prof) / 3) & (rows_ <= (k + 1) * len(prof) / 3)].mean() for k in range(3)])
             last = el["step"] == el["step"].max()
             L.append(f"| {m} | {reg} | " + " | ".join(qw) + " | " +
                      " | ".join(" / ".join(f"{100 * x:.1f}" for x in th) for th in thirds) +
-                     f" | {thirds[-1][2] / thirds[-1][0]:.2f} | {100 * np.abs(el['gamma_xy'][last]).max():.2f} % |")
+                     f" | {thirds[-1][2] / thirds[-1][0]:.2f} | {100 * np.abs(el['gamma_xy'][last]).max():.2f} % | "
+                     + " / ".join(f"{z:.3f}" for z in zigzag) + " |")
         refs = dem_references()
         for (base, seed), (e, q, n0, inc) in refs.items():
             qw = []
@@ -452,7 +457,7 @@ def write_md(runs, spreads, strains):
                 sel = (e >= a) & (e <= b)
                 qw.append(f"{q[sel].mean() / 1e3:.0f} ± {q[sel].std() / 1e3:.0f}" if sel.any() else "-")
             L.append(f"| pure DEM, 200 grains, seed {seed}{' (the prm cell)' if seed == 3 else ''}, porosity {n0:.5f}, "
-                     f"increment {inc} (`{base}`) | homogeneous | " + " | ".join(qw) + " | - | - | - | - | - |")
+                     f"increment {inc} (`{base}`) | homogeneous | " + " | ".join(qw) + " | - | - | - | - | - | - |")
         if refs:
             L.append("")
             L.append("The pure-DEM rows: plane-strain biaxial tests of single 200-grain cells (`scripts/dem_cell_size_softening.sh`), "

@@ -14,7 +14,10 @@
 #   prm's cell) to the plot and the window table.
 # The committed sets (session 18): MESHES=coarse (the prm's rate), and MESHES="coarse medium" SLOW=9
 # OUT=out-fem-dem/biaxial_long_slow9 TAG=_long_slow9 (about 26 min for the coarse pair and 65 min for the medium
-# pair, two runs at a time on a shared machine; the fine pair, not run, would take about 2 h more).
+# pair, two runs at a time on a shared machine). Session 19 added the fine pair (94 / 79 min) and the repeats:
+# MESHES="coarse medium fine" SLOW=9 OUT=out-fem-dem/biaxial_long_slow9 TAG=_long_slow9
+# REPEAT="coarse:local:0.655e-3 coarse:nonlocal:0.655e-3" DEM_REF="out-dem/cell_size out-dem/cell_size_d_increment"
+# (DEM_REF's second directory: the command in scripts/dem_cell_size_softening.sh).
 set -euo pipefail
 source scripts/fem_dem_biaxial_lib.sh
 FINAL=${FINAL:-0.10}
@@ -43,6 +46,6 @@ if [ -z "${ANALYSE_ONLY:-}" ]; then
 fi
 REPEATS=""
 for rep in $REPEAT; do IFS=: read -r mesh reg dt <<< "$rep"; REPEATS="$REPEATS $mesh:$reg:$OUT/repeat_${mesh}_${reg}"; done
-PRODUCER="MESHES=\"$MESHES\" SLOW=$SLOW FINAL=$FINAL OUT=$OUT TAG=$TAG${REPEAT:+ REPEAT=\"$REPEAT\"}${DEM_REF:+ DEM_REF=$DEM_REF} bash scripts/fem_dem_biaxial_long.sh"
+PRODUCER="MESHES=\"$MESHES\" SLOW=$SLOW FINAL=$FINAL OUT=$OUT TAG=$TAG${REPEAT:+ REPEAT=\"$REPEAT\"}${DEM_REF:+ DEM_REF=\"$DEM_REF\"} bash scripts/fem_dem_biaxial_long.sh"
 MESHES="$MESHES" OUT="$OUT" TAG="$TAG" FINAL="$FINAL" REPEATS="$REPEATS" DEM_REF="${DEM_REF:-}" PRODUCER="$PRODUCER" \
   /usr/bin/python3 scripts/fem_dem_biaxial.py --analyse
