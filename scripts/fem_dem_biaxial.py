@@ -28,6 +28,7 @@ import math
 import os
 import subprocess
 import sys
+import textwrap
 import time
 
 import numpy as np
@@ -203,6 +204,14 @@ def kernel_spectrum():
     return rows
 
 
+def foot(fig):
+    """The command and the commit at the foot of a figure (after its tight_layout), wrapped to its width."""
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
+    lines = textwrap.wrap(f"{PRODUCER}   (commit {commit})", width=int(20 * fig.get_figwidth()))
+    fig.subplots_adjust(bottom=fig.subplotpars.bottom + 0.025 * len(lines))
+    fig.text(0.5, 0.004, "\n".join(lines), ha="center", va="bottom", fontsize=6, color="0.3")
+
+
 def analyse():
     os.makedirs(RES, exist_ok=True)
     runs = {}
@@ -289,6 +298,7 @@ def analyse():
     axs[0].set_ylabel("q = sigma_axial - p0 (kPa)")
     fig.suptitle("FEM x DEM plane-strain biaxial, p0 = 416 kPa (faint: raw, bold: 5-row moving mean)")
     fig.tight_layout()
+    foot(fig)
     fig.savefig(os.path.join(RES, f"fem_dem_biaxial{TAG}.png"), dpi=120)
     # contours: total compressive vertical strain at the last snapshot, and its increment since the peak
     fig, axs = plt.subplots(2, 2 * len(MESHES), figsize=(14 * len(MESHES) / 3 + 1, 7.5), squeeze=False)
@@ -319,6 +329,7 @@ def analyse():
                     ttl += f"\nband {r['band']['width_mm']:.1f} mm"
                 ax.set_title(ttl, fontsize=8)
     fig.tight_layout()
+    foot(fig)
     fig.savefig(os.path.join(RES, f"fem_dem_biaxial{TAG}_contours.png"), dpi=110)
     write_md(runs, spreads, strains)
 
