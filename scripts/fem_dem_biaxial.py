@@ -463,18 +463,14 @@ def write_md(runs, spreads, strains):
                      + " / ".join(f"{z:.3f}" for z in zigzag) + " |")
         refs = dem_references()
         for (base, seed), (e, q, n0, inc) in refs.items():
-            qw = []
-            for a, b in wins:
-                sel = (e >= a) & (e <= b)
-                qw.append(f"{q[sel].mean() / 1e3:.0f} ± {q[sel].std() / 1e3:.0f}" if sel.any() else "-")
+            qw = [f"{x[0] / 1e3:.0f} ± {x[1] / 1e3:.0f}" if x else "-" for x in window_stats({"axial_strain": e}, q)]
             L.append(f"| pure DEM, 200 grains, seed {seed}{' (the prm cell)' if seed == 3 else ''}, porosity {n0:.5f}, "
                      f"increment {inc} (`{base}`) | homogeneous | " + " | ".join(qw) + " | - | - | - | - | - | - |")
         if refs:
             L.append("")
             L.append("The pure-DEM rows: plane-strain biaxial tests of single 200-grain cells (`scripts/dem_cell_size_softening.sh`), "
                      "q = -sigma_yy - p0 with sigma_xx servo-held at p0, relaxed to I_uf 0.01 per increment of axial strain "
-                     "(the FEM x DEM cells: 0.05, at most 300 steps; at the small increment both give the same curve within "
-                     "its noise). Seed 3 is the prm's cell (porosity "
+                     "(the FEM x DEM cells: 0.05, at most 300 steps). Seed 3 is the prm's cell (porosity "
                      f"{next(iter(runs.values()))['s']['metrics'].get('porosity', float('nan')):.5f} in the FEM x DEM runs): "
                      "the response of the specimen if it deformed homogeneously. The increment 8.57e-6 is the axial strain "
                      "of one coarse time step at this rate.")
@@ -504,8 +500,9 @@ def write_md(runs, spreads, strains):
                      " | mean difference past 3.5 % |")
             L.append("|---|---|---|" + "---|" * (len(wins) + 1))
             for m, reg, d in reps:
+                d = os.path.join(ROOT, d)
                 if (m, reg) not in runs or not os.path.exists(os.path.join(d, "summary.json")):
-                    L.append(f"| {m} {reg} | repeat in {d} not found or not finished |" + " - |" * (len(wins) + 2))
+                    L.append(f"| {m} {reg} | repeat in {os.path.relpath(d, ROOT)} not found or not finished |" + " - |" * (len(wins) + 2))
                     continue
                 r = runs[(m, reg)]
                 c = read_csv(os.path.join(d, "biaxial.csv"))
