@@ -23,6 +23,7 @@ Measures (defined here, used in the .md):
   element centres (a uniform strip of length L has variance L^2 / 12 along it): L = sqrt(12 lambda_max).
 """
 import csv
+import functools
 import json
 import math
 import os
@@ -131,6 +132,7 @@ def window_stats(c, q, wins=WINDOWS):
     return out
 
 
+@functools.lru_cache(maxsize=None)  # read once, for the plot and the table
 def dem_references():
     """Pure-DEM plane-strain biaxial tests of 200-grain cells (scripts/dem_cell_size_softening.sh) in the directories
     of DEM_REF (space-separated): {(directory, seed): (axial strain, q = -sigma_yy - p0, porosity, strain increment)}.
@@ -487,7 +489,8 @@ def write_md(runs, spreads, strains):
                     v = [w[k][0] for w in ws if w[k]]
                     sp.append((max(v) - min(v)) / np.mean(v) if len(v) == len(MESHES) else np.nan)
                 L.append(f"| {reg} | " + " | ".join(f"{100 * x:.1f} %" for x in sp) + f" | {100 * np.mean(sp[1:]):.1f} % |")
-        reps = [x.split(":") for x in os.environ.get("REPEATS", "").split()]
+        # REPEAT (scripts/fem_dem_biaxial_long.sh): MESH:REG:DT entries, each run again in OUT/repeat_MESH_REG
+        reps = [x.split(":")[:2] for x in os.environ.get("REPEAT", "").split()]
         if reps:
             L.append("")
             L.append("### The scatter of one run: a repeat with a perturbed time step\n")
@@ -499,8 +502,8 @@ def write_md(runs, spreads, strains):
                      " | ".join(f"q {100 * a:g}-{100 * b:g} %: original / repeat (kPa), difference" for a, b in wins) +
                      " | mean difference past 3.5 % |")
             L.append("|---|---|---|" + "---|" * (len(wins) + 1))
-            for m, reg, d in reps:
-                d = os.path.join(ROOT, d)
+            for m, reg in reps:
+                d = os.path.join(OUT, f"repeat_{m}_{reg}")
                 if (m, reg) not in runs or not os.path.exists(os.path.join(d, "summary.json")):
                     L.append(f"| {m} {reg} | repeat in {os.path.relpath(d, ROOT)} not found or not finished |" + " - |" * (len(wins) + 2))
                     continue

@@ -30,22 +30,15 @@ REPEAT=${REPEAT:-}
 mkdir -p "$OUT"
 if [ -z "${ANALYSE_ONLY:-}" ]; then
   for mesh in $MESHES; do for reg in local nonlocal; do
-    d="$OUT/${mesh}_${reg}"
-    if [ -f "$d/summary.json" ]; then echo "$mesh $reg: done before, kept"; continue; fi
-    ( biaxial_run "$d" "$mesh" "$reg" "$FINAL" "$SLOW"; echo "$mesh $reg done" ) &
-    while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do sleep 5; done
+    biaxial_spawn "$mesh $reg" "$OUT/${mesh}_${reg}" "$mesh" "$reg" "$FINAL" "$SLOW"
   done; done
   for rep in $REPEAT; do
     IFS=: read -r mesh reg dt <<< "$rep"
-    d="$OUT/repeat_${mesh}_${reg}"
-    if [ -f "$d/summary.json" ]; then echo "repeat $mesh $reg: done before, kept"; continue; fi
-    ( biaxial_run "$d" "$mesh" "$reg" "$FINAL" "$SLOW" --set "Scene/Fem dem biaxial/Time step=$dt"; echo "repeat $mesh $reg done" ) &
-    while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do sleep 5; done
+    biaxial_spawn "repeat $mesh $reg" "$OUT/repeat_${mesh}_${reg}" "$mesh" "$reg" "$FINAL" "$SLOW" \
+      --set "Scene/Fem dem biaxial/Time step=$dt"
   done
   wait
 fi
-REPEATS=""
-for rep in $REPEAT; do IFS=: read -r mesh reg dt <<< "$rep"; REPEATS="$REPEATS $mesh:$reg:$OUT/repeat_${mesh}_${reg}"; done
 PRODUCER="MESHES=\"$MESHES\" SLOW=$SLOW FINAL=$FINAL OUT=$OUT TAG=$TAG${REPEAT:+ REPEAT=\"$REPEAT\"}${DEM_REF:+ DEM_REF=\"$DEM_REF\"} bash scripts/fem_dem_biaxial_long.sh"
-MESHES="$MESHES" OUT="$OUT" TAG="$TAG" FINAL="$FINAL" REPEATS="$REPEATS" DEM_REF="${DEM_REF:-}" PRODUCER="$PRODUCER" \
+MESHES="$MESHES" OUT="$OUT" TAG="$TAG" FINAL="$FINAL" REPEAT="$REPEAT" DEM_REF="${DEM_REF:-}" PRODUCER="$PRODUCER" \
   /usr/bin/python3 scripts/fem_dem_biaxial.py --analyse

@@ -21,16 +21,13 @@ RES=${RES:-results}
 mkdir -p "$OUT" "$RES"
 if [ -z "${ANALYSE_ONLY:-}" ]; then
   for c in $CASES; do
-    d="$OUT/coarse_local_$c"
-    if [ -f "$d/summary.json" ]; then echo "$c: done before, kept"; continue; fi
     k=${c#slow}; k=${k%%_*}
     extra=()
     case $c in
       *_apply2_min2) extra=(--set "$D/Apply steps=2" --set "$D/Minimum relaxation steps=2") ;;
       *_min180) extra=(--set "$D/Minimum relaxation steps=180") ;;
     esac
-    ( biaxial_run "$d" coarse local "$FINAL" "$k" "${extra[@]}"; echo "$c done" ) &
-    while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do sleep 5; done
+    biaxial_spawn "$c" "$OUT/coarse_local_$c" coarse local "$FINAL" "$k" "${extra[@]}"
   done
   wait
 fi

@@ -2,7 +2,7 @@
 # Example (d) local on meshes coarser than the study's, from one element up, at the study's slow rate (SLOW=9) and
 # with the coarse mesh's time step (0.661 ms, so every mesh sees the same strain increment per step): how far the
 # specimen's q falls below the response of its own cell as the number of points grows. Writes
-# results/fem_dem_biaxial_small_meshes.{csv,md}; the 8x21 / 10x26 / 12x32 rows come from the runs of
+# RES/fem_dem_biaxial_small_meshes.{csv,md} (RES=results); the 8x21 / 10x26 / 12x32 rows come from the runs of
 # scripts/fem_dem_biaxial_long.sh in LONG (their own, smaller time steps), the pure-DEM row from DEM_REF.
 #   bash scripts/fem_dem_biaxial_small_meshes.sh     # MESHES="1x1 2x5 4x10" OUT=out-fem-dem/biaxial_small JOBS=2
 #   ANALYSE_ONLY=1 bash scripts/fem_dem_biaxial_small_meshes.sh
@@ -13,16 +13,14 @@ OUT=${OUT:-out-fem-dem/biaxial_small}
 LONG=${LONG:-out-fem-dem/biaxial_long_slow9}
 DEM_REF=${DEM_REF:-out-dem/cell_size_d_increment/n200_s3}
 JOBS=${JOBS:-2}
+RES=${RES:-results}
 if [ -z "${ANALYSE_ONLY:-}" ]; then
   for mesh in $MESHES; do
-    d="$OUT/${mesh}_local"
-    if [ -f "$d/summary.json" ]; then echo "$mesh: done before, kept"; continue; fi
-    ( biaxial_run "$d" "$mesh" local 0.10 9 --set "Scene/Fem dem biaxial/Time step=0.661e-3"; echo "$mesh done" ) &
-    while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do sleep 2; done
+    biaxial_spawn "$mesh" "$OUT/${mesh}_local" "$mesh" local 0.10 9 --set "Scene/Fem dem biaxial/Time step=0.661e-3"
   done
   wait
 fi
-MESHES="$MESHES" OUT="$OUT" LONG="$LONG" DEM_REF="$DEM_REF" /usr/bin/python3 - <<'PY'
+MESHES="$MESHES" OUT="$OUT" LONG="$LONG" DEM_REF="$DEM_REF" RES="$RES" /usr/bin/python3 - <<'PY'
 import json, os, subprocess, sys
 sys.path.insert(0, "scripts")
 os.environ["FINAL"] = "0.10"
@@ -48,7 +46,7 @@ for mesh, d in rows:
     nx, ny = (int(x) for x in mesh.split("x"))
     out.append([mesh, nx * ny, 1e3 * m["time_step"], m["dem_steps"] / (nx * ny * m["steps"])] + [x[0] / 1e3 for x in w] +
                [1 - x[0] / r[0] for x, r in zip(w, ref_w)])
-with open("results/fem_dem_biaxial_small_meshes.csv", "w") as fh:
+with open(os.path.join(os.environ["RES"], "fem_dem_biaxial_small_meshes.csv"), "w") as fh:
     fh.write(",".join(head) + "\n")
     for r in out:
         fh.write(",".join(str(x) if isinstance(x, (str, int)) else f"{x:.5g}" for x in r) + "\n")
@@ -65,6 +63,6 @@ for r in out:
     nw = len(f.WINDOWS)
     L.append(f"| {r[0]} | {r[1]} | {r[2]:.3f} | {r[3]:.1f} | " + " | ".join(f"{x:.0f}" for x in r[4:4 + nw]) + " | " +
              " / ".join(f"{100 * x:.0f} %" for x in r[4 + nw:]) + " |")
-open("results/fem_dem_biaxial_small_meshes.md", "w").write("\n".join(L) + "\n")
+open(os.path.join(os.environ["RES"], "fem_dem_biaxial_small_meshes.md"), "w").write("\n".join(L) + "\n")
 print("\n".join(L))
 PY
