@@ -10,6 +10,8 @@
 #   REPEAT="coarse:local:0.655e-3": a repeat of that run with this coarse time step (s), in
 #   $OUT/repeat_coarse_local; the analysis compares its q by strain window with the original's (the scatter
 #   of one run, against which the spreads across meshes are read).
+#   SET="Section/Param=value; ...": extra --set arguments for every run (';'-separated), e.g.
+#   SET="Material model/Rve-driven/RVE 1/DEM/Packing variants=8" (session 20: each point starts from one of 8 packings).
 #   DEM_REF=out-dem/cell_size: add the pure-DEM 200-grain cells of scripts/dem_cell_size_softening.sh (seed 3 is the
 #   prm's cell) to the plot and the window table.
 # The committed sets (session 18): MESHES=coarse (the prm's rate), and MESHES="coarse medium" SLOW=9
@@ -27,18 +29,25 @@ TAG=${TAG:-_long}
 SLOW=${SLOW:-1}
 MESHES=${MESHES:-coarse medium fine}
 REPEAT=${REPEAT:-}
+SET=${SET:-}
+EXTRA=()
+IFS=';' read -ra sets <<< "$SET"
+for s in "${sets[@]}"; do
+  s="${s#"${s%%[![:space:]]*}"}"
+  [ -n "$s" ] && EXTRA+=(--set "$s")
+done
 mkdir -p "$OUT"
 if [ -z "${ANALYSE_ONLY:-}" ]; then
   for mesh in $MESHES; do for reg in local nonlocal; do
-    biaxial_spawn "$mesh $reg" "$OUT/${mesh}_${reg}" "$mesh" "$reg" "$FINAL" "$SLOW"
+    biaxial_spawn "$mesh $reg" "$OUT/${mesh}_${reg}" "$mesh" "$reg" "$FINAL" "$SLOW" ${EXTRA[@]+"${EXTRA[@]}"}
   done; done
   for rep in $REPEAT; do
     IFS=: read -r mesh reg dt <<< "$rep"
     biaxial_spawn "repeat $mesh $reg" "$OUT/repeat_${mesh}_${reg}" "$mesh" "$reg" "$FINAL" "$SLOW" \
-      --set "Scene/Fem dem biaxial/Time step=$dt"
+      --set "Scene/Fem dem biaxial/Time step=$dt" ${EXTRA[@]+"${EXTRA[@]}"}
   done
   wait
 fi
-PRODUCER="MESHES=\"$MESHES\" SLOW=$SLOW FINAL=$FINAL OUT=$OUT TAG=$TAG${REPEAT:+ REPEAT=\"$REPEAT\"}${DEM_REF:+ DEM_REF=\"$DEM_REF\"} bash scripts/fem_dem_biaxial_long.sh"
+PRODUCER="MESHES=\"$MESHES\" SLOW=$SLOW FINAL=$FINAL OUT=$OUT TAG=$TAG${REPEAT:+ REPEAT=\"$REPEAT\"}${SET:+ SET=\"$SET\"}${DEM_REF:+ DEM_REF=\"$DEM_REF\"} bash scripts/fem_dem_biaxial_long.sh"
 MESHES="$MESHES" OUT="$OUT" TAG="$TAG" FINAL="$FINAL" REPEAT="$REPEAT" DEM_REF="${DEM_REF:-}" PRODUCER="$PRODUCER" \
   /usr/bin/python3 scripts/fem_dem_biaxial.py --analyse

@@ -4,6 +4,7 @@
 #include <fracas/femdem/dem_rve.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -87,6 +88,7 @@ namespace fracas::femdem
     v.push_back(double(steps));
     v.push_back(double(unconverged));
     v.push_back(unbalanced_force_index);
+    v.push_back(double(variant));
     if (storage == StateStorage::hdf5 && !cell)
       {
         v.push_back(-1.); // the cell is in its HDF5 restart file, named by uid and parity
@@ -105,7 +107,7 @@ namespace fracas::femdem
   template <int dim>
   void DemPointState<dim>::restore(const std::vector<double> &v)
   {
-    const std::size_t head = 2 * n_sym<dim> + 6;
+    const std::size_t head = 2 * n_sym<dim> + 7;
     if (v.size() < head)
       throw std::invalid_argument("DEM RVE state: too short (" + std::to_string(v.size()) + " values)");
     for (unsigned int k = 0; k < n_sym<dim>; ++k)
@@ -119,6 +121,7 @@ namespace fracas::femdem
     steps                  = static_cast<unsigned long>(v[p++]);
     unconverged            = static_cast<unsigned long>(v[p++]);
     unbalanced_force_index = v[p++];
+    variant                = static_cast<unsigned int>(v[p++]);
     if (owner)
       owner->reserve_uid(uid);
     if (v[p] == -1.)
@@ -158,6 +161,13 @@ namespace fracas::femdem
                       "binary UnitCell format (.state), checkpoints copy the cells.");
     prm.declare_entry("State directory", "dem_point_states", dealii::Patterns::Anything(),
                       "Directory of the per-point files (State storage = hdf5 or binary); created if missing.");
+    prm.declare_entry("Packing variants", "1", dealii::Patterns::Integer(1, 64),
+                      "1: every point starts from the one packing. n > 1: n packings are generated with the seeds "
+                      "Random seed, Random seed + 1, ..., + n - 1 (a generated packing only, not a Packing file), and "
+                      "each point starts from the one a hash of its position picks (the same on any number of "
+                      "ranks): a specimen whose points differ as the seeds' cells do.");
+    prm.declare_entry("Variant map seed", "0", dealii::Patterns::Integer(0),
+                      "Mixed into the hash of Packing variants: another map of the same variants over the points.");
   }
 
   template <int dim>
@@ -172,6 +182,40 @@ namespace fracas::femdem
     require(storage_kind == StateStorage::memory || !dir.empty(), this->get_parameter_path() + "/State directory",
             "must not be empty");
     set_settings(st, storage_kind, dir);
+    const auto nv = static_cast<unsigned int>(prm.get_integer("Packing variants"));
+    require(nv == 1 || st.packing_file.empty(), this->get_parameter_path() + "/Packing variants",
+            "variants are generated from consecutive seeds: leave Packing file empty, or set 1");
+    set_variants(nv, static_cast<unsigned long>(prm.get_integer("Variant map seed")));
+  }
+
+  template <int dim>
+  void DemRVE<dim>::set_variants(const unsigned int n, const unsigned long seed)
+  {
+    if (n < 1)
+      throw InputError(s.where + "/Packing variants", "must be at least 1");
+    if (n > 1 && !s.packing_file.empty())
+      throw InputError(s.where + "/Packing variants", "variants need a generated packing (Packing file empty)");
+    n_var    = n;
+    map_seed = seed;
+  }
+
+  template <int dim>
+  unsigned int DemRVE<dim>::variant_of(const dealii::Point<dim> &x) const
+  {
+    if (n_var == 1)
+      return 0;
+    // splitmix64 over the position rounded to 1 nm: every rank computes a point's coordinates
+    // with the same arithmetic, so the map does not depend on the partition
+    auto mix = [](std::uint64_t z) {
+      z += 0x9e3779b97f4a7c15ULL;
+      z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+      z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+      return z ^ (z >> 31);
+    };
+    std::uint64_t h = mix(map_seed);
+    for (unsigned int d = 0; d < dim; ++d)
+      h = mix(h ^ static_cast<std::uint64_t>(std::llround(x[d] * 1e9)));
+    return static_cast<unsigned int>(h % n_var);
   }
 
   template <int dim>
@@ -202,7 +246,23 @@ namespace fracas::femdem
   void DemRVE<dim>::initialize(const MaterialContext &ctx)
   {
     this->context = ctx;
-    cell          = dem_cell(s);
+    variants.clear();
+    variant_stiffness.clear();
+    double top = -1.;
+    for (unsigned int k = 0; k < n_var; ++k)
+      {
+        DemCellSettings sk = s;
+        sk.seed += k;
+        variants.push_back(dem_cell(sk));
+        variant_stiffness.push_back(stiffness_tensor<dim>(variants.back()->C));
+        // the stiffest variant (largest eigenvalue of its probed stiffness) serves the time-step estimates
+        const double lmax = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>>(variants.back()->C)
+                              .eigenvalues()
+                              .maxCoeff();
+        if (lmax > top)
+          top = lmax, stiffest = k;
+      }
+    cell = variants.front();
     if (storage != StateStorage::memory)
       {
         std::error_code ec;
@@ -232,12 +292,14 @@ namespace fracas::femdem
   }
 
   template <int dim>
-  std::unique_ptr<rve::RVEPointState<dim>> DemRVE<dim>::create_state(const dealii::Point<dim> &) const
+  std::unique_ptr<rve::RVEPointState<dim>> DemRVE<dim>::create_state(const dealii::Point<dim> &x) const
   {
-    auto st    = std::make_unique<DemPointState<dim>>();
-    st->uid    = next_uid++;
-    st->stress = block<dim>(cell->stress0);
-    st->cell   = std::shared_ptr<const dem::UnitCell>(cell, &cell->cell); // the shared starting cell
+    auto        st = std::make_unique<DemPointState<dim>>();
+    const auto &vc = variants.at(variant_of(x));
+    st->uid        = next_uid++;
+    st->variant    = variant_of(x);
+    st->stress     = block<dim>(vc->stress0);
+    st->cell       = std::shared_ptr<const dem::UnitCell>(vc, &vc->cell); // the shared starting cell
     st->storage   = storage;
     st->directory = directory;
     st->owner     = this;
@@ -253,7 +315,7 @@ namespace fracas::femdem
     // Bring a fresh cell to the point's current strain along a proportional path.
     auto          st = create_state(x);
     auto         &d  = static_cast<DemPointState<dim> &>(*st);
-    dem::UnitCell c  = cell->cell;
+    dem::UnitCell c  = variants.at(d.variant)->cell;
     bool          ok;
     double        iuf = 0.;
     const auto    n   = drive(c, embed<dim>(strain), s, ok, iuf);
@@ -289,10 +351,11 @@ namespace fracas::femdem
     updated.steps                  = committed.steps + n;
     updated.unconverged            = committed.unconverged + (ok ? 0 : 1);
     updated.unbalanced_force_index = iuf;
+    updated.variant                = committed.variant;
     updated.strain                 = committed.strain + in.strain_increment;
     updated.stress                 = block<dim>(sig);
     out.stress                     = updated.stress;
-    out.tangent                    = elastic_stiffness();
+    out.tangent                    = variant_stiffness.at(committed.variant);
     out.stored_energy_density      = c.elastic_energy() / c.periodic_cell().volume();
     out.dissipated_energy_density  = 0.; // not tracked per point
     count.updates++;
@@ -304,13 +367,16 @@ namespace fracas::femdem
   template <int dim>
   dealii::SymmetricTensor<4, dim> DemRVE<dim>::elastic_stiffness() const
   {
-    return stiffness_tensor<dim>(cell->C);
+    return variant_stiffness.at(stiffest); // the stiffest variant: a safe critical time step
   }
 
   template <int dim>
   double DemRVE<dim>::density() const
   {
-    return s.density * (1. - cell->porosity); // bulk density of the granular material (no DEM mass scaling)
+    double porosity = 0.; // the variants' mean
+    for (const auto &v : variants)
+      porosity += v->porosity / variants.size();
+    return s.density * (1. - porosity); // bulk density of the granular material (no DEM mass scaling)
   }
 
   template <int dim>

@@ -191,6 +191,7 @@ namespace fracas::femdem
         const double dtc  = 2. / w_c * (std::sqrt(1 + xi_c * xi_c) - xi_c);
         const double psi  = (std::sqrt(1 + xi_c * xi_c) - xi_c) / (std::sqrt(1 + xi_f * xi_f) - xi_f);
         m.set("grains", cd.cell.n_grains()).set("porosity", cd.porosity).set("coordination", cd.coordination);
+        m.set("packing_variants", dems.front()->n_variants()); // porosity etc. above: variant 0's
         m.set("fine_time_step", cd.cell.time_step()).set("fine_critical_time_step_eq_2_63", cd.critical_time_step);
         m.set("omega_max_fine", cd.omega_max).set("omega_max_coarse", w_c);
         m.set("coarse_critical_time_step_damped_eq_2_65", dtc);

@@ -113,7 +113,7 @@ BOOST_AUTO_TEST_CASE(save_restore_continues_bit_identically_in_memory_and_in_fil
     BOOST_TEST((std::string(sig, 8) == std::string("\x89HDF\r\n\x1a\n", 8)));
   }
   const std::vector<double> href = sh->save();
-  BOOST_TEST(href.size() == 6u + 6u + 6u); // strain, stress, header: no cell bytes
+  BOOST_TEST(href.size() == 6u + 6u + 7u); // strain, stress, header: no cell bytes
   BOOST_TEST(href.back() == -1.);
   auto hre = h5->create_state({});
   hre->restore(href);
@@ -264,5 +264,84 @@ BOOST_AUTO_TEST_CASE(missing_packing_file_names_the_parameter)
   catch (const InputError &e)
     {
       BOOST_TEST(std::string(e.what()).find("RVE 1/DEM/Packing file") != std::string::npos);
+    }
+}
+
+BOOST_AUTO_TEST_CASE(packing_variants_follow_the_position_and_keep_their_own_cell)
+{
+  auto r = std::make_unique<DemRVE<3>>();
+  r->set_settings(small_cell());
+  r->set_variants(3);
+  r->initialize(MaterialContext());
+  // three distinct packings (consecutive seeds), each at the pressure; variant 0 is the single-packing cell
+  BOOST_TEST(r->variant_data(0).porosity == make_dem(small_cell())->data().porosity);
+  BOOST_TEST(r->variant_data(1).porosity != r->variant_data(0).porosity);
+  BOOST_TEST(r->variant_data(2).porosity != r->variant_data(1).porosity);
+  for (unsigned int k = 0; k < 3; ++k)
+    BOOST_TEST(-r->variant_data(k).stress0.trace() / 3. == 416e3, boost::test_tools::tolerance(0.03));
+  // the map: a function of the position only, every variant used over a grid, another map seed another map
+  auto other = std::make_unique<DemRVE<3>>();
+  other->set_settings(small_cell());
+  other->set_variants(3, 7);
+  std::vector<unsigned int> used(3, 0);
+  unsigned int              moved = 0;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 21; ++j)
+      {
+        const dealii::Point<3> x(0.0025 + 0.005 * i, 0.0025 + 0.005 * j, 0.0025);
+        const unsigned int     v = r->variant_of(x);
+        BOOST_TEST(v == r->variant_of(dealii::Point<3>(x)));
+        ++used.at(v);
+        moved += other->variant_of(x) != v;
+      }
+  for (unsigned int k = 0; k < 3; ++k)
+    BOOST_TEST(used[k] > 168u / 6u); // at least half the share of a uniform map
+  BOOST_TEST(moved > 168u / 3u);
+  // a point starts from its variant's cell and stress, updates with its variant's tangent, and keeps the
+  // variant through save / restore
+  dealii::Point<3> x;
+  while (r->variant_of(x) == 0)
+    x[0] += 0.001;
+  const unsigned int k  = r->variant_of(x);
+  auto               st = r->create_state(x);
+  BOOST_TEST(static_cast<DemPointState<3> &>(*st).variant == k);
+  BOOST_TEST((*static_cast<DemPointState<3> &>(*st).get_cell() == r->variant_data(k).cell));
+  BOOST_TEST(st->stress[1][1] == r->variant_data(k).stress0(1, 1));
+  auto              up = st->clone();
+  rve::RVEOutput<3> out;
+  r->update(increment(-1e-4), *st, *up, out);
+  BOOST_TEST(out.tangent[1][1][1][1] == r->variant_data(k).C(1, 1));
+  auto back = r->create_state({});
+  back->restore(up->save());
+  BOOST_TEST(static_cast<DemPointState<3> &>(*back).variant == k);
+  // the time-step estimate takes the stiffest variant (largest eigenvalue of its probed stiffness)
+  unsigned int stiffest = 0;
+  double       top      = 0.;
+  for (unsigned int v = 0; v < 3; ++v)
+    {
+      const double l =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>>(r->variant_data(v).C).eigenvalues().maxCoeff();
+      if (l > top)
+        top = l, stiffest = v;
+    }
+  BOOST_TEST(r->elastic_stiffness()[1][1][1][1] == r->variant_data(stiffest).C(1, 1));
+  BOOST_TEST(r->elastic_stiffness()[0][1][0][1] == r->variant_data(stiffest).C(5, 5));
+}
+
+BOOST_AUTO_TEST_CASE(packing_variants_refuse_a_packing_file)
+{
+  auto s         = small_cell();
+  s.packing_file = "some.state";
+  s.where        = "Material model/Rve-driven/RVE 1/DEM";
+  DemRVE<3> r;
+  r.set_settings(s);
+  try
+    {
+      r.set_variants(4);
+      BOOST_FAIL("no error");
+    }
+  catch (const InputError &e)
+    {
+      BOOST_TEST(std::string(e.what()).find("RVE 1/DEM/Packing variants") != std::string::npos);
     }
 }

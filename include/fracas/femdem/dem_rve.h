@@ -2,7 +2,9 @@
 // Two RVEs (include/fracas/rve/rve.h) built on a periodic DEM unit cell (seed Ch. 2, Box 2.1):
 //
 // `DEM`: one periodic DEM cell per quadrature point, all starting from the same packing
-// (dem_cell_source.h). update() applies the point's strain increment to a copy of the committed
+// (dem_cell_source.h), or from one of `Packing variants` packings generated with consecutive random
+// seeds, picked per point by a hash of its position (so the same on any number of ranks): a
+// heterogeneous specimen whose points differ in strength and softening as the seeds' cells do. update() applies the point's strain increment to a copy of the committed
 // cell as an affine velocity gradient over `Apply steps` pseudo-time steps (split into pieces of
 // at most `Maximum strain increment`), relaxes it dynamically until the unbalanced-force index
 // I_uf (eq. 2.57) is below the threshold (Box 2.1 step 4), and returns the homogenized Cauchy
@@ -28,6 +30,7 @@
 #include <atomic>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace fracas::femdem
 {
@@ -50,7 +53,7 @@ namespace fracas::femdem
     {
       return std::make_unique<DemPointState<dim>>(*this);
     }
-    /** [strain, stress, uid, parity, steps, unconverged, I_uf, n_bytes, cell bytes packed in doubles]:
+    /** [strain, stress, uid, parity, steps, unconverged, I_uf, variant, n_bytes, cell bytes packed in doubles]:
         the cell is included (read from its file when it lives in a binary file), except for a
         cell in its HDF5 file: then n_bytes = -1 and no bytes follow; restore() then takes the
         cell from <State directory>/point_<uid>_<parity>.h5 (which must exist). */
@@ -65,6 +68,7 @@ namespace fracas::femdem
     std::string                          directory;                      // its State directory
     const DemRVE<dim>                   *owner = nullptr;                // to reserve restored uids
     unsigned long                        uid = 0, steps = 0, unconverged = 0;
+    unsigned int                         variant = 0; // the packing variant the point started from
     int                                  parity = 0;
     double                               unbalanced_force_index = 0.;
 
@@ -98,6 +102,12 @@ namespace fracas::femdem
     /** Build in code. */
     void set_settings(const DemCellSettings &s, StateStorage storage = StateStorage::memory,
                       const std::string &directory = "");
+    /** n packing variants (seeds Random seed, +1, ..., +n-1; a generated packing only), assigned to the
+        points by a hash of their position mixed with map_seed. Call before initialize(). */
+    void set_variants(unsigned int n, unsigned long map_seed = 0);
+    unsigned int n_variants() const { return n_var; }
+    /** The variant a point at x starts from. */
+    unsigned int variant_of(const dealii::Point<dim> &x) const;
     StateStorage state_storage() const { return storage; }
     const std::string &state_directory() const { return directory; }
     /** The file of point uid's cell at parity p (binary: .state, hdf5: .h5). */
@@ -105,14 +115,20 @@ namespace fracas::femdem
     /** A restored state carries uid: later points must not reuse it (their files would clash). */
     void reserve_uid(unsigned long uid) const;
     const DemCellSettings &settings() const { return s; }
+    /** The starting cell of variant 0 (the only one unless Packing variants > 1). */
     const DemCellData     &data() const { return *cell; }
+    const DemCellData     &variant_data(unsigned int k) const { return *variants.at(k); }
     DemCounters           &counters() const { return count; }
 
   private:
     DemCellSettings                    s;
     StateStorage                       storage = StateStorage::memory;
     std::string                        directory;
-    std::shared_ptr<const DemCellData> cell;
+    std::shared_ptr<const DemCellData> cell; // variants[0]
+    std::vector<std::shared_ptr<const DemCellData>> variants;
+    std::vector<dealii::SymmetricTensor<4, dim>>    variant_stiffness;
+    unsigned int                                    n_var = 1, stiffest = 0;
+    unsigned long                                   map_seed = 0;
     mutable std::atomic<unsigned long> next_uid{0};
     mutable DemCounters                count;
     void store(DemPointState<dim> &st, dem::UnitCell &&c) const;
