@@ -5,6 +5,10 @@ fracas_add_unit_test(femdem_quasi_static_box quasi_static_box.cc LIBS fracas_fem
 add_test(NAME femdem_bad_packing_exit_2
   COMMAND sh -c "mkdir -p ${CMAKE_CURRENT_BINARY_DIR}/bad_out; out=$($<TARGET_FILE:fracas-fem-dem> ${CMAKE_SOURCE_DIR}/prm/fem_dem_bad_packing.prm ${CMAKE_CURRENT_BINARY_DIR}/bad_out 2>&1); rc=$?; echo \"$out\"; echo rc=$rc; test $rc -eq 2 && echo \"$out\" | grep -q 'Material model/Rve-driven/RVE 1/DEM/Packing file'")
 set_tests_properties(femdem_bad_packing_exit_2 PROPERTIES LABELS "input;fast")
+# Packing variants are generated from consecutive seeds: with a packing file they are refused by name, exit 2.
+add_test(NAME femdem_packing_variants_with_a_file_exit_2
+  COMMAND sh -c "out=$($<TARGET_FILE:fracas-femdem> ${CMAKE_SOURCE_DIR}/prm/fem_dem_bad_packing.prm --output-dir ${CMAKE_CURRENT_BINARY_DIR}/bad_out --set 'Material model/Rve-driven/RVE 1/DEM/Packing variants=4' 2>&1); rc=$?; echo \"$out\"; echo rc=$rc; test $rc -eq 2 && echo \"$out\" | grep -q 'Material model/Rve-driven/RVE 1/DEM/Packing variants'")
+set_tests_properties(femdem_packing_variants_with_a_file_exit_2 PROPERTIES LABELS "input;fast")
 # The granular rod (seed §2.3.3) on short rods: elastic wave front, and DEM cells at the points.
 fracas_add_unit_test(femdem_rod rod.cc LIBS fracas_femdem)
 # Issue #11 item 3: the DEM rod on 1 and 2 ranks, bit-identical, with the DEM steps per rank.
