@@ -270,9 +270,9 @@ namespace fracas::femdem
     weak_points = dealii::Utilities::MPI::sum(weak_points, comm);
 
     // ---- per-element samples (gathered by element number; each point has one owner: exact)
-    const unsigned      n_el = nx * ny, n_pc = 8;
+    const unsigned      n_el = nx * ny, n_pc = 9;
     std::vector<double> el(n_pc * n_el);
-    // [eps_xx, eps_yy, gamma_xy, sigma_xx, sigma_yy, sigma_xy, mean stress, slot]
+    // [eps_xx, eps_yy, gamma_xy, sigma_xx, sigma_yy, sigma_xy, mean stress, slot, packing variant of the first DEM RVE]
     auto sample = [&]() {
       std::fill(el.begin(), el.end(), 0.);
       P.for_each_point([&](const dealii::Point<3> &c, double, const QuadraturePointState<3> &q) {
@@ -283,6 +283,7 @@ namespace fracas::femdem
         v[3] = q.stress[0][0], v[4] = q.stress[1][1], v[5] = q.stress[0][1];
         v[6] = -dealii::trace(q.stress) / 3.;
         v[7] = rd ? q.committed[0] : 0.;
+        v[8] = dems.empty() ? 0. : dems.front()->variant_of(c);
       });
       MPI_Allreduce(MPI_IN_PLACE, el.data(), el.size(), MPI_DOUBLE, MPI_SUM, comm);
     };
@@ -325,7 +326,7 @@ namespace fracas::femdem
                "kinetic_over_work,dem_steps,wall_s\n";
         ecsv << std::setprecision(10)
              << "step,axial_strain,row,column,x_center,y_center,eps_xx,eps_yy,gamma_xy,sigma_xx,sigma_yy,sigma_xy,"
-                "mean_stress,slot\n";
+                "mean_stress,slot,variant\n";
       }
     double R_top = 0., R_bot = 0., KE = 0., W_ext = 0.;
     double peak_q = -1e300, peak_strain = 0., max_mismatch_after_ramp = 0., max_ke_ratio_after_ramp = 0.;

@@ -11,6 +11,7 @@
 // (3) bad input: an unknown mesh, a nonlocal regularization without the decorator (and the reverse),
 //     a weak zone that holds no point or names an empty RVE slot, are refused naming the parameter;
 // (4) the weak zone: exactly the points within its radius are served by its RVE slot from the start.
+// (5) Packing variants: each point starts from its variant's packing and stress; elements.csv names the variant.
 #define BOOST_TEST_MODULE femdem_biaxial
 #include <boost/test/unit_test.hpp>
 
@@ -371,4 +372,34 @@ BOOST_AUTO_TEST_CASE(the_weak_zone_points_start_on_their_slot)
   // the weak cell is another cell: its deviator differs from the mean of the others
   BOOST_TEST_MESSAGE("q weak " << q_weak << " others " << q_other);
   BOOST_TEST(std::abs(q_weak - q_other) > 1e-3 * std::abs(q_other));
+}
+
+BOOST_AUTO_TEST_CASE(packing_variants_make_a_heterogeneous_specimen)
+{
+  // the test cell with Packing variants = 3: the points start from three packings (seeds 3, 4, 5) by position;
+  // elements.csv names each point's variant, and at the start each point carries its variant's stress
+  std::string v = rve;
+  v.insert(v.find("        set Random seed"), "        set Packing variants = 3\n");
+  const std::string text = block + "    set Regularization = local\n" + dem_loading +
+                           "    set Final axial strain = 2e-4\n    set Loading time = 1.2e-3\n    set Ramp time = 6e-4\n"
+                           "    set Element output interval = 10\n" + fe +
+                           "subsection Material model\n  set Model name = rve-driven\n" + v + "end\n";
+  Json summary;
+  run(text, "femdem_biaxial_variants", summary);
+  BOOST_TEST(metric(summary, "packing_variants") == 3.);
+  const auto e = read_csv("femdem_biaxial_variants/elements.csv");
+  std::map<int, double> syy0; // variant -> sigma_yy at step 0
+  for (std::size_t k = 0; k < 8; ++k)
+    {
+      const int var = static_cast<int>(e.at("variant")[k]);
+      BOOST_TEST((var >= 0 && var < 3));
+      if (syy0.count(var))
+        BOOST_TEST(e.at("sigma_yy")[k] == syy0[var]); // the same packing, the same starting stress
+      syy0[var] = e.at("sigma_yy")[k];
+    }
+  BOOST_TEST(syy0.size() >= 2u); // 8 points over 3 variants: more than one used
+  for (const auto &[a, sa] : syy0)
+    for (const auto &[b, sb] : syy0)
+      if (a < b)
+        BOOST_TEST(sa != sb);
 }
