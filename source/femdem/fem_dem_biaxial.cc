@@ -96,8 +96,14 @@ namespace fracas::femdem
     prm.declare_entry("Time step", "0", Double(0), "Coarse time step (s); at most sqrt(Mass scaling) x the critical "
                       "step of eq. 2.65. 0: 0.9 x that step (each mesh its own).");
     prm.declare_entry("Mass scaling", "1", Double(0), "Factor on the coarse nodal masses (quasi-static loading).");
-    prm.declare_entry("Mass damping", "0", Double(0), "c (1/s) of a mass-proportional damping force -c M v on the free "
-                      "dofs (0: undamped).");
+    prm.declare_entry("Mass damping", "0", Double(0), "c (1/s) of a mass-proportional damping force -c M (v - v_ref) on "
+                      "the free dofs (0: undamped).");
+    prm.declare_entry("Damping reference", "rest", dealii::Patterns::Selection("rest|affine"),
+                      "v_ref of Mass damping. rest: 0 (the damping also resists the loading's own homogeneous motion, "
+                      "a viscous stress of about rho c v H / 2 between top and bottom). affine: the velocity interpolated "
+                      "linearly between each row's two side nodes (x) and each column's bottom and top nodes (y), so "
+                      "that a homogeneous deformation is not resisted and only the non-affine motion (the ringing of "
+                      "the coarse mesh, and any slow non-uniform flow) is damped.");
     prm.declare_entry("Rough bottom fraction", "0.5", Double(0, 1),
                       "The bottom nodes with x <= this fraction of the width are fixed in x (rough), the others are "
                       "free in x (smooth); all are fixed in y. The corner x = 0 is always pinned. 0.5: the "
@@ -127,6 +133,7 @@ namespace fracas::femdem
     time_step        = prm.get_double("Time step");
     mass_scaling     = prm.get_double("Mass scaling");
     mass_damping     = prm.get_double("Mass damping");
+    damp_affine      = prm.get("Damping reference") == "affine";
     rough_fraction   = prm.get_double("Rough bottom fraction");
     slow_strain      = prm.get_double("Slow strain");
     slow_time        = prm.get_double("Slow time");
@@ -380,6 +387,7 @@ namespace fracas::femdem
             V[g] = -v_start * row_of(g) * hy / height;
       }
     const double        damp_lo = 1. - 0.5 * mass_damping * dt, damp_hi = 1. + 0.5 * mass_damping * dt;
+    std::vector<double> V_ref(ng, 0.); // the damping's reference velocity (0: Damping reference = rest)
     for (unsigned long n = 0; n <= n_steps; ++n)
       {
         const double t      = n * dt;
@@ -436,10 +444,20 @@ namespace fracas::femdem
           break;
 
         U_prev = U;
+        if (damp_affine && mass_damping > 0.)
+          for (unsigned g = 0; g < ng; ++g)
+            {
+              // the affine reference from this step's velocities (before the update)
+              const unsigned i = col_of(g), j = row_of(g), c = comp_of(g);
+              if (c == 0)
+                V_ref[g] = V[gid(0, j, 0)] + (double(i) / nx) * (V[gid(nx, j, 0)] - V[gid(0, j, 0)]);
+              else if (c == 1)
+                V_ref[g] = V[gid(i, 0, 1)] + (double(j) / ny) * (V[gid(i, ny, 1)] - V[gid(i, 0, 1)]);
+            }
         for (unsigned g = 0; g < ng; ++g)
           {
             if (free_dof(g))
-              V[g] = (damp_lo * V[g] + dt * F[g] / M[g]) / damp_hi;
+              V[g] = (damp_lo * V[g] + dt * F[g] / M[g] + mass_damping * dt * V_ref[g]) / damp_hi;
             else if (row_of(g) == ny && comp_of(g) == 1)
               V[g] = (u_next - U[g]) / dt; // the loaded top
             else
@@ -494,6 +512,7 @@ namespace fracas::femdem
     m.set("final_axial_strain", -U[gid(0, ny, 1)] / height).set("top_velocity", v0);
     m.set("slow_strain", slow_strain).set("slow_time", slow_time).set("slow_top_velocity", load.v1);
     m.set("confining_pressure", p0).set("mass_scaling", mass_scaling).set("mass_damping", mass_damping);
+    m.set("damping_reference", damp_affine ? "affine" : "rest");
     m.set("weak_zone_radius", weak_radius).set("weak_zone_points", weak_points);
     m.set("rough_bottom_nodes", n_rough);
     m.set("coarse_critical_time_step_eq_2_65", P.critical_time_step());

@@ -11,7 +11,8 @@
 // (3) bad input: an unknown mesh, a nonlocal regularization without the decorator (and the reverse),
 //     a weak zone that holds no point or names an empty RVE slot, are refused naming the parameter;
 // (4) the weak zone: exactly the points within its radius are served by its RVE slot from the start.
-// (5) Packing variants: each point starts from its variant's packing and stress; elements.csv names the variant.
+// (5) Mass damping referred to the affine field does not resist a homogeneous compression (referred to rest it does);
+// (6) Packing variants: each point starts from its variant's packing and stress; elements.csv names the variant.
 #define BOOST_TEST_MODULE femdem_biaxial
 #include <boost/test/unit_test.hpp>
 
@@ -402,4 +403,51 @@ BOOST_AUTO_TEST_CASE(packing_variants_make_a_heterogeneous_specimen)
     for (const auto &[b, sb] : syy0)
       if (a < b)
         BOOST_TEST(sa != sb);
+}
+
+BOOST_AUTO_TEST_CASE(affine_damping_leaves_the_homogeneous_compression_alone)
+{
+  // The elastic block started on the linear velocity profile, with a strong mass damping (c dt = 0.5). Referred to
+  // rest, the damping resists the loading's own motion: the bottom carries less than the top by about
+  // rho c v H / 2 (400 Pa, 4 % of sigma here). Referred to the affine field, the homogeneous compression is not
+  // damped: top and bottom carry the elastic sigma within 0.5 %, and the field stays homogeneous.
+  auto text = [&](const std::string &reference) {
+    return block + R"(
+    set Regularization = local
+    set Confining pressure = 0
+    set Final axial strain = 1e-3
+    set Loading time = 0.0326
+    set Ramp time = 0
+    set Time step = 5e-5
+    set Mass damping = 1e4
+    set Damping reference = )" + reference + R"(
+    set Rough bottom fraction = 0
+    set Output interval = 10
+    set Element output interval = 200
+)" + fe + R"(
+subsection Material model
+  set Model name = linear elastic
+  subsection Linear elastic
+    set Density = 1650
+    set Young's modulus = 10e6
+    set Poisson's ratio = 0.25
+  end
+end
+)";
+  };
+  const double sigma = 10e6 / (1 - 0.0625) * 1e-3;
+  Json         s_rest, s_affine;
+  run(text("rest"), "femdem_biaxial_damp_rest", s_rest);
+  run(text("affine"), "femdem_biaxial_damp_affine", s_affine);
+  const auto r = read_csv("femdem_biaxial_damp_rest/biaxial.csv");
+  const auto a = read_csv("femdem_biaxial_damp_affine/biaxial.csv");
+  BOOST_TEST_MESSAGE("rest: top " << r.at("sigma_axial_top").back() << " bottom " << r.at("sigma_axial_bottom").back()
+                                  << "; affine: top " << a.at("sigma_axial_top").back() << " bottom "
+                                  << a.at("sigma_axial_bottom").back() << "; sigma " << sigma);
+  BOOST_TEST(std::abs(r.at("sigma_axial_top").back() - r.at("sigma_axial_bottom").back()) > 0.02 * sigma);
+  BOOST_TEST(std::abs(a.at("sigma_axial_top").back()) == sigma, boost::test_tools::tolerance(0.005));
+  BOOST_TEST(std::abs(a.at("sigma_axial_bottom").back()) == sigma, boost::test_tools::tolerance(0.005));
+  const auto e = read_csv("femdem_biaxial_damp_affine/elements.csv");
+  for (std::size_t k = e.at("row").size() - 8; k < e.at("row").size(); ++k)
+    BOOST_TEST(-e.at("eps_yy")[k] == 1e-3, boost::test_tools::tolerance(0.03));
 }

@@ -78,6 +78,7 @@ namespace fracas::femdem
     double       width = 0.04, height = 0.105, thickness = 0.005, p0 = 416e3;
     double       final_strain = 0.04, loading_time = 1., ramp_time = 0.1, time_step = 1e-3, mass_scaling = 1.;
     double       rough_fraction = 0.5, mass_damping = 0., slow_strain = 0., slow_time = 0.;
+    bool         damp_affine    = false; // Damping reference = affine
     double       weak_radius = 0., weak_x = 0.5, weak_y = 0.5; // the weak zone (0: none)
     unsigned int weak_slot = 2;
     unsigned int nx = 8, ny = 21;
