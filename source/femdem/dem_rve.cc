@@ -123,7 +123,12 @@ namespace fracas::femdem
     unbalanced_force_index = v[p++];
     variant                = static_cast<unsigned int>(v[p++]);
     if (owner)
-      owner->reserve_uid(uid);
+      {
+        owner->reserve_uid(uid);
+        if (variant >= owner->n_variants())
+          throw std::invalid_argument("DEM RVE state: packing variant " + std::to_string(variant) + ", but this RVE has " +
+                                      std::to_string(owner->n_variants()) + " (Packing variants)");
+      }
     if (v[p] == -1.)
       {
         // the cell stays in its HDF5 restart file

@@ -314,6 +314,9 @@ BOOST_AUTO_TEST_CASE(packing_variants_follow_the_position_and_keep_their_own_cel
   auto back = r->create_state({});
   back->restore(up->save());
   BOOST_TEST(static_cast<DemPointState<3> &>(*back).variant == k);
+  auto single = make_dem(small_cell()); // one packing: a state of variant k > 0 is refused
+  auto lone   = single->create_state({});
+  BOOST_CHECK_THROW(lone->restore(up->save()), std::invalid_argument);
   // the time-step estimate takes the stiffest variant (largest eigenvalue of its probed stiffness)
   unsigned int stiffest = 0;
   double       top      = 0.;

@@ -4,7 +4,10 @@
 // `DEM`: one periodic DEM cell per quadrature point, all starting from the same packing
 // (dem_cell_source.h), or from one of `Packing variants` packings generated with consecutive random
 // seeds, picked per point by a hash of its position (so the same on any number of ranks): a
-// heterogeneous specimen whose points differ in strength and softening as the seeds' cells do. update() applies the point's strain increment to a copy of the committed
+// heterogeneous specimen whose points differ in strength and softening as the seeds' cells do.
+// The tangent of a point is its variant's probed stiffness; elastic_stiffness() (the time-step estimates) is the
+// stiffest variant's. `dem elastic` has no variants (variant 0's cell): in an adaptive run a switched point is
+// adopted by its own variant's cell. update() applies the point's strain increment to a copy of the committed
 // cell as an affine velocity gradient over `Apply steps` pseudo-time steps (split into pieces of
 // at most `Maximum strain increment`), relaxes it dynamically until the unbalanced-force index
 // I_uf (eq. 2.57) is below the threshold (Box 2.1 step 4), and returns the homogenized Cauchy
