@@ -104,23 +104,27 @@ end
     set Output interval = 1
     set Element output interval = 30
 )";
-} // namespace
-
-BOOST_AUTO_TEST_CASE(elastic_block_compresses_homogeneously_in_plane_strain)
-{
-  // E = 10 MPa, nu = 0.25, rho = 1650: c_p ~ 85 m/s, the column's axial period 4 H / c_p ~ 1.9 ms;
-  // loaded over ~17 periods (ramp over 8) to 1e-3: sigma = E / (1 - nu^2) 1e-3 = 10.67 kPa.
-  const std::string text = block + R"(
+  // A short DEM run of the block (to 2e-4 in 1.2 ms, elements at steps 0 and 10): `scene` adds to the scene's section,
+  // `rves` is the Rve-driven section.
+  std::string short_dem_run(const std::string &scene, const std::string &rves)
+  {
+    return block + scene + dem_loading + "    set Final axial strain = 2e-4\n    set Loading time = 1.2e-3\n"
+           "    set Ramp time = 6e-4\n    set Element output interval = 10\n" + fe +
+           "subsection Material model\n  set Model name = rve-driven\n" + rves + "end\n";
+  }
+  // The linear elastic block of the first tests: E = 10 MPa, nu = 0.25, rho = 1650, no confinement, only the corner
+  // pinned, to 1e-3 in 0.0326 s; `scene` adds the ramp, the element output interval and any damping.
+  std::string elastic_block(const std::string &scene)
+  {
+    return block + R"(
     set Regularization = local
     set Confining pressure = 0
     set Final axial strain = 1e-3
     set Loading time = 0.0326
-    set Ramp time = 0.0163
     set Time step = 5e-5
     set Rough bottom fraction = 0
     set Output interval = 10
-    set Element output interval = 200
-)" + fe + R"(
+)" + scene + fe + R"(
 subsection Material model
   set Model name = linear elastic
   subsection Linear elastic
@@ -130,6 +134,14 @@ subsection Material model
   end
 end
 )";
+  }
+} // namespace
+
+BOOST_AUTO_TEST_CASE(elastic_block_compresses_homogeneously_in_plane_strain)
+{
+  // E = 10 MPa, nu = 0.25, rho = 1650: c_p ~ 85 m/s, the column's axial period 4 H / c_p ~ 1.9 ms;
+  // loaded over ~17 periods (ramp over 8) to 1e-3: sigma = E / (1 - nu^2) 1e-3 = 10.67 kPa.
+  const std::string text = elastic_block("    set Ramp time = 0.0163\n    set Element output interval = 200\n");
   Json summary;
   run(text, "femdem_biaxial_elastic", summary);
   const auto   s     = read_csv("femdem_biaxial_elastic/biaxial.csv");
@@ -151,26 +163,7 @@ BOOST_AUTO_TEST_CASE(elastic_block_started_with_the_linear_velocity_profile_has_
 {
   // Ramp time = 0: every node starts with v_y = -v y / H: the strain is homogeneous along the height
   // from the first steps (with a ramp from rest the top rows lead by a wave transit)
-  const std::string text = block + R"(
-    set Regularization = local
-    set Confining pressure = 0
-    set Final axial strain = 1e-3
-    set Loading time = 0.0326
-    set Ramp time = 0
-    set Time step = 5e-5
-    set Rough bottom fraction = 0
-    set Output interval = 10
-    set Element output interval = 20
-)" + fe + R"(
-subsection Material model
-  set Model name = linear elastic
-  subsection Linear elastic
-    set Density = 1650
-    set Young's modulus = 10e6
-    set Poisson's ratio = 0.25
-  end
-end
-)";
+  const std::string text = elastic_block("    set Ramp time = 0\n    set Element output interval = 20\n");
   Json summary;
   run(text, "femdem_biaxial_linear_start", summary);
   const auto e = read_csv("femdem_biaxial_linear_start/elements.csv");
@@ -354,9 +347,7 @@ BOOST_AUTO_TEST_CASE(the_weak_zone_points_start_on_their_slot)
   slot2.replace(slot2.find("RVE 1"), 5, "RVE 2");
   slot2.insert(slot2.find("        set Random seed"), "        set Grains removed = 5\n");
   rve2.insert(to, slot2);
-  const std::string text = block + weak + dem_loading + "    set Final axial strain = 2e-4\n    set Loading time = 1.2e-3\n"
-                           "    set Ramp time = 6e-4\n    set Element output interval = 10\n" + fe +
-                           "subsection Material model\n  set Model name = rve-driven\n" + rve2 + "end\n";
+  const std::string text = short_dem_run(weak, rve2);
   Json summary;
   run(text, "femdem_biaxial_weak", summary);
   BOOST_TEST(metric(summary, "weak_zone_points") == 1.);
@@ -381,10 +372,7 @@ BOOST_AUTO_TEST_CASE(packing_variants_make_a_heterogeneous_specimen)
   // elements.csv names each point's variant, and at the start each point carries its variant's stress
   std::string v = rve;
   v.insert(v.find("        set Random seed"), "        set Packing variants = 3\n");
-  const std::string text = block + "    set Regularization = local\n" + dem_loading +
-                           "    set Final axial strain = 2e-4\n    set Loading time = 1.2e-3\n    set Ramp time = 6e-4\n"
-                           "    set Element output interval = 10\n" + fe +
-                           "subsection Material model\n  set Model name = rve-driven\n" + v + "end\n";
+  const std::string text = short_dem_run("    set Regularization = local\n", v);
   Json summary;
   run(text, "femdem_biaxial_variants", summary);
   BOOST_TEST(metric(summary, "packing_variants") == 3.);
@@ -411,29 +399,9 @@ BOOST_AUTO_TEST_CASE(affine_damping_leaves_the_homogeneous_compression_alone)
   // rest, the damping resists the loading's own motion: the bottom carries less than the top by about
   // rho c v H / 2 (400 Pa, 4 % of sigma here). Referred to the affine field, the homogeneous compression is not
   // damped: top and bottom carry the elastic sigma within 0.5 %, and the field stays homogeneous.
-  auto text = [&](const std::string &reference) {
-    return block + R"(
-    set Regularization = local
-    set Confining pressure = 0
-    set Final axial strain = 1e-3
-    set Loading time = 0.0326
-    set Ramp time = 0
-    set Time step = 5e-5
-    set Mass damping = 1e4
-    set Damping reference = )" + reference + R"(
-    set Rough bottom fraction = 0
-    set Output interval = 10
-    set Element output interval = 200
-)" + fe + R"(
-subsection Material model
-  set Model name = linear elastic
-  subsection Linear elastic
-    set Density = 1650
-    set Young's modulus = 10e6
-    set Poisson's ratio = 0.25
-  end
-end
-)";
+  auto text = [](const std::string &reference) {
+    return elastic_block("    set Ramp time = 0\n    set Element output interval = 200\n    set Mass damping = 1e4\n"
+                         "    set Damping reference = " + reference + "\n");
   };
   const double sigma = 10e6 / (1 - 0.0625) * 1e-3;
   Json         s_rest, s_affine;

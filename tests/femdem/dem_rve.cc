@@ -249,22 +249,29 @@ BOOST_AUTO_TEST_CASE(imperfect_cell_is_looser_and_reequilibrated)
   BOOST_TEST(-b.stress0.trace() / 3. == 416e3, boost::test_tools::tolerance(0.03));
 }
 
-BOOST_AUTO_TEST_CASE(missing_packing_file_names_the_parameter)
+BOOST_AUTO_TEST_CASE(a_bad_packing_file_or_variants_with_a_file_name_the_parameter)
 {
-  auto s         = small_cell();
+  auto s  = small_cell();
+  s.where = "Material model/Rve-driven/RVE 1/DEM";
+  auto expect = [](const auto &call, const std::string &parameter) {
+    try
+      {
+        call();
+        BOOST_FAIL("no error");
+      }
+    catch (const InputError &e)
+      {
+        BOOST_TEST(std::string(e.what()).find(parameter) != std::string::npos, e.what());
+      }
+  };
   s.packing_file = "no/such/packing.state";
-  s.where        = "Material model/Rve-driven/RVE 1/DEM";
-  DemRVE<3> r;
-  r.set_settings(s);
-  try
-    {
-      r.initialize(MaterialContext());
-      BOOST_FAIL("no error");
-    }
-  catch (const InputError &e)
-    {
-      BOOST_TEST(std::string(e.what()).find("RVE 1/DEM/Packing file") != std::string::npos);
-    }
+  DemRVE<3> missing;
+  missing.set_settings(s);
+  expect([&] { missing.initialize(MaterialContext()); }, "RVE 1/DEM/Packing file");
+  // variants are generated from consecutive seeds: a packing file cannot have them
+  DemRVE<3> variants;
+  variants.set_settings(s);
+  expect([&] { variants.set_variants(4); }, "RVE 1/DEM/Packing variants");
 }
 
 BOOST_AUTO_TEST_CASE(packing_variants_follow_the_position_and_keep_their_own_cell)
@@ -331,20 +338,3 @@ BOOST_AUTO_TEST_CASE(packing_variants_follow_the_position_and_keep_their_own_cel
   BOOST_TEST(r->elastic_stiffness()[0][1][0][1] == r->variant_data(stiffest).C(5, 5));
 }
 
-BOOST_AUTO_TEST_CASE(packing_variants_refuse_a_packing_file)
-{
-  auto s         = small_cell();
-  s.packing_file = "some.state";
-  s.where        = "Material model/Rve-driven/RVE 1/DEM";
-  DemRVE<3> r;
-  r.set_settings(s);
-  try
-    {
-      r.set_variants(4);
-      BOOST_FAIL("no error");
-    }
-  catch (const InputError &e)
-    {
-      BOOST_TEST(std::string(e.what()).find("RVE 1/DEM/Packing variants") != std::string::npos);
-    }
-}
