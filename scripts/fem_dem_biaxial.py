@@ -56,7 +56,7 @@ TAG = os.environ.get("TAG", "")
 if os.environ.get("FINAL"):
     POST_STRAINS = POST_STRAINS + [e / 100 for e in range(4, int(round(100 * float(os.environ["FINAL"]))) + 1)]
 PRODUCER = os.environ.get("PRODUCER", "/usr/bin/python3 scripts/fem_dem_biaxial.py")
-W, H = 0.04, 0.105
+W, H, T = 0.04, 0.105, 0.005  # width, height, thickness (m), as in the prm
 PRM_FINAL_STRAIN, PRM_LOADING_TIME = 0.035, 0.3  # as in the prm (one rate, Ramp time = 0)
 R, ELL = 6.75e-3, 3.375e-3  # as in the prm: Nonlocal radius, Gaussian length
 
@@ -136,10 +136,13 @@ def window_stats(c, q, wins=WINDOWS):
 def dem_references():
     """Pure-DEM plane-strain biaxial tests of 200-grain cells (scripts/dem_cell_size_softening.sh) in the directories
     of DEM_REF (space-separated): {(directory, seed): (axial strain, q = -sigma_yy - p0, porosity, strain increment)}.
-    Seed 3 is the cell of the prm (same generator and parameters: its porosity matches the FEM x DEM cell's)."""
+    Seed 3 is the cell of the prm (same generator and parameters: its porosity matches the FEM x DEM cell's).
+    A directory with several seeds also gets (directory, "mean"): q averaged over its seeds at the same strains (the
+    homogeneous response of a specimen whose points start from those packings, e.g. Packing variants)."""
     refs = {}
     for base in os.environ.get("DEM_REF", "").split():
-        for d in sorted(os.listdir(os.path.join(ROOT, base))):
+        mine = []
+        for d in sorted(os.listdir(os.path.join(ROOT, base)), key=lambda d: (len(d), d)):
             f = os.path.join(ROOT, base, d, "biaxial", "dem_biaxial.csv")
             if not (d.startswith("n200_s") and os.path.exists(f)):
                 continue
@@ -147,7 +150,77 @@ def dem_references():
                    if ln.strip().startswith("set Strain increment")][0]
             c = read_csv(f)
             refs[(base, int(d[len("n200_s"):]))] = (-c["F_yy"], -c["sigma_yy"] - 416e3, c["porosity"][0], inc)
+            mine.append(refs[(base, int(d[len("n200_s"):]))])
+        if len(mine) > 1:
+            e = mine[0][0][mine[0][0] <= min(r[0][-1] for r in mine)]
+            refs[(base, "mean")] = (e, np.mean([np.interp(e, r[0], r[1]) for r in mine], axis=0),
+                                    np.mean([r[2] for r in mine]), mine[0][3])
     return refs
+
+
+def _splitmix(z):
+    z = (z + 0x9E3779B97F4A7C15) & 0xFFFFFFFFFFFFFFFF
+    z = ((z ^ (z >> 30)) * 0xBF58476D1CE4E5B9) & 0xFFFFFFFFFFFFFFFF
+    z = ((z ^ (z >> 27)) * 0x94D049BB133111EB) & 0xFFFFFFFFFFFFFFFF
+    return z ^ (z >> 31)
+
+
+def point_variants(run, el):
+    """The packing variant of each element row of el (DemRVE::variant_of): elements.csv's column where the build wrote
+    it, else the same hash of the point's position (the element centre, z = T / 2) recomputed here. (n, map seed) from
+    the run's parameters.prm (the first DEM RVE's 'Packing variants' and 'Variant map seed')."""
+    n, seed = 1, 0
+    for ln in open(os.path.join(run, "parameters.prm")):
+        k = ln.split("=")[0].strip()
+        if k == "set Packing variants" and n == 1:
+            n = int(ln.split("=")[1])
+        elif k == "set Variant map seed" and seed == 0:
+            seed = int(ln.split("=")[1])
+    if "variant" in el:
+        return n, el["variant"].astype(int)
+    if n == 1:
+        return n, np.zeros(len(el["step"]), int)
+    out = []
+    for x, y in zip(el["x_center"], el["y_center"]):
+        h = _splitmix(seed)
+        for c in (x, y, 0.5 * T):
+            h = _splitmix(h ^ (int(round(c * 1e9)) & 0xFFFFFFFFFFFFFFFF))
+        out.append(h % n)
+    return n, np.array(out)
+
+
+def variant_table(runs):
+    """For runs with Packing variants > 1: per variant, its points and their mean -eps_yy and max |gamma_xy| at the end,
+    beside the pure-DEM mean q 2-4 % of its seed (DEM_REF), to see whether the weak packings take the strain."""
+    L = []
+    refs = dem_references()
+    for (m, reg), r in sorted(runs.items()):
+        el = r["el"]
+        n, var = point_variants(run_dir(m, reg), el)
+        if n == 1:
+            continue
+        if not L:
+            L += ["", "## Packing variants: the strain each variant's points take\n",
+                  "Points by the packing variant they started from (seed = Random seed + variant). At the last element "
+                  "snapshot: mean -eps_yy of the variant's points against the specimen mean, and their largest |gamma_xy|. "
+                  "Pure DEM: that seed's window means of q at 1-3.5 % and 8-10 % (`DEM_REF`), where it was run.\n",
+                  "| run | variant (seed) | points | -eps_yy / specimen mean at the end | max abs gamma_xy at the end | "
+                  "pure DEM q 1-3.5 % / 8-10 % (kPa) |", "|---|---|---|---|---|---|"]
+        last = el["step"] == el["step"].max()
+        e = -el["eps_yy"][last]
+        g = np.abs(el["gamma_xy"][last])
+        v = var[last]
+        for k in range(n):
+            sel = v == k
+            seed = 3 + k  # the prm's Random seed
+            ref = [w for (base, s), w in refs.items() if s == seed]
+            dem = "-"
+            if ref:
+                w = window_stats({"axial_strain": ref[0][0]}, ref[0][1])
+                dem = " / ".join(f"{x[0] / 1e3:.0f}" if x else "-" for x in (w[0], w[3]))
+            L.append(f"| {m} {reg} | {k} ({seed}) | {sel.sum()} | " +
+                     (f"{e[sel].mean() / e.mean():.3f} | {100 * g[sel].max():.2f} % | " if sel.any() else "- | - | ") + dem + " |")
+    return L
 
 
 def band(el, peak_strain):
@@ -288,10 +361,11 @@ def analyse():
             r = runs[(m, reg)]
             ax.plot(100 * r["c"]["axial_strain"], r["q"] / 1e3, color=col, alpha=0.25, lw=0.8)
             ax.plot(100 * r["c"]["axial_strain"], r["qs"] / 1e3, color=col, label=f"{m} {nx}x{ny}")
-        for k, ((_, seed), (e, q, _, inc)) in enumerate((key, v) for key, v in dem_references().items() if key[1] == 3):
+        shown = [(key, v) for key, v in dem_references().items() if key[1] in (3, "mean")]
+        for k, ((_, seed), (e, q, _, inc)) in enumerate(shown):
             n = 2 * int(round(0.001 / (e[1] - e[0]))) + 1  # a centred moving mean over about 0.2 % of strain
             ax.plot(100 * e, smooth(q, n) / 1e3, color=["k", "0.5"][k % 2], ls="--", lw=0.9,
-                    label=f"pure DEM, the prm's cell, increment {inc}")
+                    label=f"pure DEM, {'the prm cell' if seed == 3 else 'mean of the seeds'}, increment {inc}")
         for e in strains:
             ax.axvline(100 * e, color="0.85", lw=0.6, zorder=0)
         ax.set_title(f"{reg}" + (f" (R = {1e3 * R:g} mm, l = {1e3 * ELL:g} mm)" if reg == "nonlocal" else ""))
@@ -466,7 +540,8 @@ def write_md(runs, spreads, strains):
         refs = dem_references()
         for (base, seed), (e, q, n0, inc) in refs.items():
             qw = [f"{x[0] / 1e3:.0f} ± {x[1] / 1e3:.0f}" if x else "-" for x in window_stats({"axial_strain": e}, q)]
-            L.append(f"| pure DEM, 200 grains, seed {seed}{' (the prm cell)' if seed == 3 else ''}, porosity {n0:.5f}, "
+            name = "mean of the seeds above" if seed == "mean" else f"seed {seed}{' (the prm cell)' if seed == 3 else ''}"
+            L.append(f"| pure DEM, 200 grains, {name}, porosity {n0:.5f}, "
                      f"increment {inc} (`{base}`) | homogeneous | " + " | ".join(qw) + " | - | - | - | - | - | - |")
         if refs:
             L.append("")
@@ -518,6 +593,7 @@ def write_md(runs, spreads, strains):
                 L.append(f"| {m} {reg} | {1e3 * r['s']['metrics']['time_step']:.3f} / {1e3 * dt_rep:.3f} | "
                          f"{r['peak_q'] / 1e3:.0f} / {np.max(smooth(q)) / 1e3:.0f} | " + " | ".join(cells) +
                          f" | {100 * np.nanmean(diffs[1:]):.1f} % |")
+    L += variant_table(runs)
     L.append("")
     L.append("PLACEHOLDER_DISCUSSION\n")
     text = "\n".join(L)
