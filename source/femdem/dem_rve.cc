@@ -300,9 +300,9 @@ namespace fracas::femdem
   std::unique_ptr<rve::RVEPointState<dim>> DemRVE<dim>::create_state(const dealii::Point<dim> &x) const
   {
     auto        st = std::make_unique<DemPointState<dim>>();
-    const auto &vc = variants.at(variant_of(x));
-    st->uid        = next_uid++;
     st->variant    = variant_of(x);
+    const auto &vc = variants.at(st->variant);
+    st->uid        = next_uid++;
     st->stress     = block<dim>(vc->stress0);
     st->cell       = std::shared_ptr<const dem::UnitCell>(vc, &vc->cell); // the shared starting cell
     st->storage   = storage;

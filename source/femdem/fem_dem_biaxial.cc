@@ -103,7 +103,8 @@ namespace fracas::femdem
                       "a viscous stress of about rho c v H / 2 between top and bottom). affine: the velocity interpolated "
                       "linearly between each row's two side nodes (x) and each column's bottom and top nodes (y), so "
                       "that a homogeneous deformation is not resisted and only the non-affine motion (the ringing of "
-                      "the coarse mesh, and any slow non-uniform flow) is damped.");
+                      "the coarse mesh, and any slow non-uniform flow) is damped; the side nodes themselves are the "
+                      "reference, so their own x motion is not damped.");
     prm.declare_entry("Rough bottom fraction", "0.5", Double(0, 1),
                       "The bottom nodes with x <= this fraction of the width are fixed in x (rough), the others are "
                       "free in x (smooth); all are fixed in y. The corner x = 0 is always pinned. 0.5: the "
