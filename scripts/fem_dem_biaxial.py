@@ -167,36 +167,38 @@ def _splitmix(z):
 
 def point_variants(run, el):
     """The packing variant of each element row of el (DemRVE::variant_of): elements.csv's column where the build wrote
-    it, else the same hash of the point's position (the element centre, z = T / 2) recomputed here. (n, map seed) from
-    the run's parameters.prm (the first DEM RVE's 'Packing variants' and 'Variant map seed')."""
-    n, seed = 1, 0
+    it, else the same hash of the point's position (the element centre, z = T / 2) recomputed here. Returns (n, the
+    random seed of variant 0, variants), n, the seed and the map seed read from the run's parameters.prm (the first
+    DEM RVE's 'Packing variants', 'Random seed' and 'Variant map seed')."""
+    found = {}
     for ln in open(os.path.join(run, "parameters.prm")):
         k = ln.split("=")[0].strip()
-        if k == "set Packing variants" and n == 1:
-            n = int(ln.split("=")[1])
-        elif k == "set Variant map seed" and seed == 0:
-            seed = int(ln.split("=")[1])
+        if k in ("set Packing variants", "set Random seed", "set Variant map seed") and k not in found:
+            found[k] = int(ln.split("=")[1])
+    # runs made before Packing variants existed have neither entry: one packing
+    n, base, seed = found.get("set Packing variants", 1), found.get("set Random seed", 0), found.get("set Variant map seed", 0)
     if "variant" in el:
-        return n, el["variant"].astype(int)
+        return n, base, el["variant"].astype(int)
     if n == 1:
-        return n, np.zeros(len(el["step"]), int)
+        return n, base, np.zeros(len(el["step"]), int)
     out = []
     for x, y in zip(el["x_center"], el["y_center"]):
         h = _splitmix(seed)
         for c in (x, y, 0.5 * T):
             h = _splitmix(h ^ (int(round(c * 1e9)) & 0xFFFFFFFFFFFFFFFF))
         out.append(h % n)
-    return n, np.array(out)
+    return n, base, np.array(out)
 
 
 def variant_table(runs):
     """For runs with Packing variants > 1: per variant, its points and their mean -eps_yy and max |gamma_xy| at the end,
-    beside the pure-DEM mean q 2-4 % of its seed (DEM_REF), to see whether the weak packings take the strain."""
+    beside the pure-DEM window means of q at 1-3.5 % and 8-10 % of its seed (DEM_REF), to see whether the weak packings
+    take the strain."""
     L = []
     refs = dem_references()
     for (m, reg), r in sorted(runs.items()):
         el = r["el"]
-        n, var = point_variants(run_dir(m, reg), el)
+        n, base, var = point_variants(run_dir(m, reg), el)
         if n == 1:
             continue
         if not L:
@@ -212,8 +214,8 @@ def variant_table(runs):
         v = var[last]
         for k in range(n):
             sel = v == k
-            seed = 3 + k  # the prm's Random seed
-            ref = [w for (base, s), w in refs.items() if s == seed]
+            seed = base + k
+            ref = [w for (_, s), w in refs.items() if s == seed]
             dem = "-"
             if ref:
                 w = window_stats({"axial_strain": ref[0][0]}, ref[0][1])
