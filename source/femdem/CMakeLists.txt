@@ -8,7 +8,8 @@ add_library(fracas_femdem SHARED
   explicit_box.cc
   fem_dem_simple_shear.cc
   fem_dem_rod.cc
-  fem_dem_biaxial.cc)
+  fem_dem_biaxial.cc
+  adaptive_switch.cc)
 target_include_directories(fracas_femdem PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(fracas_femdem fracas_core fracas_rve fracas_dem fracas_dem_engine Eigen3::Eigen)
 target_compile_options(fracas_femdem PRIVATE $<$<CONFIG:Release>:-O3>)

@@ -176,11 +176,14 @@ namespace fracas::femdem
     m.set("dem_steps", static_cast<unsigned long>(total));
     m.set("dem_steps_per_rank", std::vector<double>(per_rank.begin(), per_rank.end()));
     m.set("dem_steps_max_over_mean", mean > 0 ? mx / mean : 1.);
-    unsigned long updates = 0, unconv = 0;
+    unsigned long updates = 0, unconv = 0, adoptions = 0, adoption_steps = 0;
     for (auto *x : dems)
-      updates += x->counters().updates, unconv += x->counters().unconverged;
+      updates += x->counters().updates, unconv += x->counters().unconverged, adoptions += x->counters().adoptions,
+        adoption_steps += x->counters().adoption_steps;
     m.set("dem_updates", dealii::Utilities::MPI::sum(updates, comm));
     m.set("dem_relaxations_not_converged", dealii::Utilities::MPI::sum(unconv, comm));
+    m.set("dem_adoptions", dealii::Utilities::MPI::sum(adoptions, comm));
+    m.set("dem_adoption_steps", dealii::Utilities::MPI::sum(adoption_steps, comm)); // part of dem_steps
     if (!dems.empty())
       {
         // time steps at both scales (seed eqs. 2.63-2.66)

@@ -56,14 +56,7 @@ namespace fracas::femdem
                       "Written when the run stops (relative to the output directory).");
     prm.declare_entry("Restart file", "", dealii::Patterns::Anything(),
                       "A checkpoint of the same set-up to continue from (path as given).");
-    prm.declare_entry("Adaptive criterion", "none", dealii::Patterns::Selection("none|strain invariant|stress ratio"),
-                      "Switch a point to slot `Adaptive target RVE` of the rve-driven material once (committed "
-                      "state): strain invariant: equivalent deviatoric strain sqrt(2/3 e:e) > threshold; stress "
-                      "ratio: q/p > threshold.");
-    prm.declare_entry("Adaptive threshold", "1e300", Double(0), "Of the criterion.");
-    prm.declare_entry("Neighbour radius", "0", Double(0),
-                      "If > 0: a point within this distance (m) of a switched point is switched too.");
-    prm.declare_entry("Adaptive target RVE", "2", Integer(1, 3), "The rve-driven slot points switch to.");
+    AdaptiveSwitch::declare_parameters(prm);
   }
 
   void FemDemScene::parse_parameters(dealii::ParameterHandler &prm)
@@ -95,10 +88,7 @@ namespace fracas::femdem
     checkpoint_file  = prm.get("Checkpoint file");
     restart_file     = prm.get("Restart file");
     flat_lateral_face = prm.get("Lateral face") == "flat";
-    criterion        = prm.get("Adaptive criterion");
-    threshold        = prm.get_double("Adaptive threshold");
-    neighbour_radius = prm.get_double("Neighbour radius");
-    target_slot      = prm.get_integer("Adaptive target RVE");
+    adaptive.parse_parameters(prm);
   }
 
   void FemDemScene::check_consistency(const fracas::RunContext &ctx) const
@@ -143,8 +133,7 @@ namespace fracas::femdem
     mat->initialize(mc); // builds the packing, the probes (once per distinct cell)
     const double prep_seconds = std::chrono::duration<double>(clock::now() - t0).count();
     const auto *rd = rve_driven(*mat);
-    require(criterion == "none" || rd, where + "Adaptive criterion", "needs the rve-driven material");
-    require(criterion == "none" || target_slot <= rve::RveDriven<3>::max_slots, where + "Adaptive target RVE", "bad slot");
+    adaptive.check(rd, where);
 
     QuasiStaticBox box(*mat, {{L[0], L[1], L[2]}}, {{N[0], N[1], N[2]}}, hourglass);
     using QB = QuasiStaticBox;
@@ -239,7 +228,7 @@ namespace fracas::femdem
     unsigned long      not_converged = 0;
     const unsigned int first         = box.n_increments() + 1;
     auto               switched      = [&](unsigned e) {
-      return rd && rd->slot_of(static_cast<unsigned>(box.committed_state(e)[1])) == target_slot - 1;
+      return rd && rd->slot_of(static_cast<unsigned>(box.committed_state(e)[1])) == adaptive.target_slot - 1;
     };
     for (unsigned int k = first; k <= n_inc_total; ++k)
       {
@@ -253,34 +242,16 @@ namespace fracas::femdem
             std::vector<bool> sw(box.n_points());
             for (unsigned e = 0; e < box.n_points(); ++e)
               sw[e] = switched(e);
-            if (criterion != "none")
+            if (adaptive.active())
               {
-                std::vector<bool> req(box.n_points(), false);
+                std::vector<double>           v(box.n_points());
+                std::vector<dealii::Point<3>> c(box.n_points());
                 for (unsigned e = 0; e < box.n_points(); ++e)
-                  {
-                    if (sw[e])
-                      continue;
-                    const auto &sg = box.stress(e);
-                    const auto &ep = box.strain(e);
-                    double      v  = 0.;
-                    if (criterion == "strain invariant")
-                      v = std::sqrt(2. / 3. * (dealii::deviator(ep) * dealii::deviator(ep)));
-                    else
-                      {
-                        const double pm = -dealii::trace(sg) / 3.;
-                        v = std::sqrt(1.5 * (dealii::deviator(sg) * dealii::deviator(sg))) / std::max(pm, 1e-300);
-                      }
-                    req[e] = v > threshold;
-                  }
-                if (neighbour_radius > 0)
-                  for (unsigned e = 0; e < box.n_points(); ++e)
-                    if (!sw[e] && !req[e])
-                      for (unsigned f = 0; f < box.n_points(); ++f)
-                        if (sw[f] && box.centre(e).distance(box.centre(f)) <= neighbour_radius)
-                          req[e] = true;
+                  v[e] = adaptive.measure(box.stress(e), box.strain(e)), c[e] = box.centre(e);
+                const std::vector<bool> req = adaptive.requests(sw, v, c);
                 for (unsigned e = 0; e < box.n_points(); ++e)
                   if (req[e])
-                    rd->request_switch(static_cast<unsigned>(box.committed_state(e)[1]), target_slot - 1);
+                    rd->request_switch(static_cast<unsigned>(box.committed_state(e)[1]), adaptive.target_slot - 1);
               }
             for (unsigned e = 0; e < box.n_points(); ++e)
               n_dem += sw[e] ? 1 : 0;

@@ -55,6 +55,7 @@ namespace fracas::femdem
                       "Steps between the per-cell samples of cells.csv (porosity, coordination, grain rotations).");
     prm.declare_entry("Coarse damping ratio", "0", Double(0, 1), "xi^c of eqs. 2.65-2.66 (reported only: no damping "
                       "is applied).");
+    AdaptiveSwitch::declare_parameters(prm);
   }
 
   void FemDemSimpleShearScene::parse_parameters(dealii::ParameterHandler &prm)
@@ -76,6 +77,7 @@ namespace fracas::femdem
     output_interval  = prm.get_integer("Output interval");
     stats_interval   = prm.get_integer("Cell statistics interval");
     coarse_damping   = prm.get_double("Coarse damping ratio");
+    adaptive.parse_parameters(prm);
     require(width > 0 && height > 0 && thickness > 0, where + "Width", "the block needs positive dimensions");
     require(loading_time > 0, where + "Loading time", "must be positive");
     require(ramp_time < loading_time, where + "Ramp time", "must be shorter than the Loading time");
@@ -107,6 +109,7 @@ namespace fracas::femdem
         require(rd != nullptr, where + "Imperfect row", "an imperfect cell needs the rve-driven material (or set 0)");
         require_rve_slot(*rd, imperfect_slot, where + "Imperfect RVE");
       }
+    adaptive.check(rve_driven(*problem), where);
     prep_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   }
 
@@ -154,12 +157,17 @@ namespace fracas::femdem
       if (row_of(g) == ny && comp_of(g) == 1)
         M_top += M[g];
 
+    // a point's element (row-major from the bottom: row * nx + col)
+    auto column_row = [&](const dealii::Point<3> &c) {
+      return std::make_pair(std::min(nx - 1, static_cast<unsigned>(c[0] / hx)),
+                            std::min(ny - 1, static_cast<unsigned>(c[1] / hy)));
+    };
+
     // ---- the imperfect cell(s): their points are served by the imperfect slot from the start
     unsigned imperfect_points = 0;
     if (imperfect_row > 0 && rd)
       P.for_each_point([&](const dealii::Point<3> &c, double, const QuadraturePointState<3> &q) {
-        const unsigned col = std::min(nx - 1, static_cast<unsigned>(c[0] / hx));
-        const unsigned row = std::min(ny - 1, static_cast<unsigned>(c[1] / hy));
+        const auto [col, row] = column_row(c);
         if (row + 1 == imperfect_row && (imperfect_column == 0 || col + 1 == imperfect_column))
           {
             rd->request_switch(static_cast<unsigned>(q.committed[1]), imperfect_slot - 1);
@@ -176,8 +184,7 @@ namespace fracas::femdem
     auto sample_cells = [&](const bool with_cells) {
       std::fill(cell_values.begin(), cell_values.end(), 0.);
       P.for_each_point([&](const dealii::Point<3> &c, double, const QuadraturePointState<3> &q) {
-        const unsigned col = std::min(nx - 1, static_cast<unsigned>(c[0] / hx));
-        const unsigned row = std::min(ny - 1, static_cast<unsigned>(c[1] / hy));
+        const auto [col, row] = column_row(c);
         double        *v   = &cell_values[n_pc * (row * nx + col)];
         dem::CellStatistics s;
         if (with_cells && rd && committed_cell_statistics(*rd, q, s))
@@ -211,6 +218,37 @@ namespace fracas::femdem
           break;
         }
 
+    // ---- adaptive fidelity: the rule on each element's committed point, gathered by element so that
+    //      every rank decides the same; each rank requests the switches of its own points. A point on a
+    //      DEM slot (the imperfect cells, the switched ones) counts as switched.
+    std::vector<double>           adaptive_values(2 * n_el);
+    std::vector<dealii::Point<3>> centres(n_el);
+    for (unsigned e = 0; e < n_el; ++e)
+      centres[e] = dealii::Point<3>((e % nx + 0.5) * hx, (e / nx + 0.5) * hy, 0.5 * thickness);
+    unsigned long switch_requests = 0;
+    auto          switch_points   = [&]() {
+      std::fill(adaptive_values.begin(), adaptive_values.end(), 0.);
+      P.for_each_point([&](const dealii::Point<3> &c, double, const QuadraturePointState<3> &q) {
+        const auto [col, row] = column_row(c);
+        const auto slot       = static_cast<unsigned>(q.committed[0]);
+        double    *v          = &adaptive_values[2 * (row * nx + col)];
+        v[0] = slot + 1 == adaptive.target_slot || (slot < grains_of_slot.size() && grains_of_slot[slot] > 0) ? 1. : 0.;
+        v[1] = adaptive.measure(q.stress, q.strain);
+      });
+      MPI_Allreduce(MPI_IN_PLACE, adaptive_values.data(), adaptive_values.size(), MPI_DOUBLE, MPI_SUM, comm);
+      std::vector<bool>   sw(n_el);
+      std::vector<double> measures(n_el);
+      for (unsigned e = 0; e < n_el; ++e)
+        sw[e] = adaptive_values[2 * e] > 0.5, measures[e] = adaptive_values[2 * e + 1];
+      const std::vector<bool> req = adaptive.requests(sw, measures, centres);
+      P.for_each_point([&](const dealii::Point<3> &c, double, const QuadraturePointState<3> &q) {
+        const auto [col, row] = column_row(c);
+        if (req[row * nx + col])
+          rd->request_switch(static_cast<unsigned>(q.committed[1]), adaptive.target_slot - 1);
+      });
+      switch_requests += std::count(req.begin(), req.end(), true);
+    };
+
     // ---- start: u = 0, the points at their packing's stress
     VectorType u(P.owned_dofs, comm), f_int(P.owned_dofs, comm);
     VectorType u_g(P.owned_dofs, P.relevant_dofs, comm), u_old_g(P.owned_dofs, P.relevant_dofs, comm);
@@ -233,7 +271,7 @@ namespace fracas::femdem
         csv << std::setprecision(10)
             << "time,step,gamma,u_top_x,u_top_y,tau_bottom,tau_top,sigma_v_bottom,tau_points,sigma_yy_points,"
                "mean_stress,porosity,coordination,mechanical_coordination,kinetic_energy,shear_work,"
-               "kinetic_over_work,dem_steps,wall_s\n";
+               "kinetic_over_work,dem_steps,wall_s,dem_points,dem_share\n";
         ccsv << std::setprecision(10)
              << "step,gamma,row,column,y_center,porosity,coordination,mechanical_coordination,mean_rotation,"
                 "max_rotation,grains,contacts,gamma_xy,sigma_xy,sigma_yy,mean_stress,eps_xx,eps_yy,slot\n";
@@ -241,29 +279,39 @@ namespace fracas::femdem
     double       R_top = 0., R_bot[3] = {0., 0., 0.}, KE = 0., W_shear = 0.;
     double       peak_tau = -1e300, max_mismatch_after_ramp = 0., max_ke_ratio_after_ramp = 0.;
     double       sigv_dev_max = 0.;
+    unsigned     dem_points_last = 0;
     auto         wall_now = [&]() { return std::chrono::duration<double>(clock::now() - t0).count(); };
     auto write_rows = [&](const unsigned long n, const bool with_cells) {
       const double t = n * dt, gamma = U[3 * (ny * nx) + 0] / height;
       sample_cells(with_cells);
       const unsigned long ds = dealii::Utilities::MPI::sum(dem_steps(dems), comm);
-      double tau_pts = 0., syy = 0., pm = 0., por = 0., z = 0., zm = 0.;
+      double   tau_pts = 0., syy = 0., pm = 0., por = 0., z = 0., zm = 0.;
+      unsigned n_cells = 0, n_dem = 0; // cells with statistics (DEM cells); points on a DEM slot
       for (unsigned e = 0; e < n_el; ++e)
         {
           const double *v = &cell_values[n_pc * e];
           tau_pts += v[8] / n_el, syy += v[9] / n_el, pm += v[10] / n_el;
+          const auto slot = static_cast<unsigned>(v[13]);
+          n_dem += slot < grains_of_slot.size() && grains_of_slot[slot] > 0 ? 1 : 0;
+          if (std::isnan(v[0]))
+            continue;
           por += v[0] / n_el, z += v[1] / n_el, zm += v[2] / n_el;
+          ++n_cells;
         }
+      if (n_cells > 0) // the means over the DEM cells (all of them in an all-DEM run: factor 1)
+        por *= double(n_el) / n_cells, z *= double(n_el) / n_cells, zm *= double(n_el) / n_cells;
+      dem_points_last = n_dem;
       if (rank != 0)
         return;
       csv << t << ',' << n << ',' << gamma << ',' << U[3 * (ny * nx) + 0] << ',' << U[3 * (ny * nx) + 1] << ','
           << -R_bot[0] / area << ',' << R_top / area << ',' << R_bot[1] / area << ',' << tau_pts << ',' << syy << ','
           << pm << ',';
-      if (with_cells && rd)
+      if (with_cells && rd && n_cells > 0)
         csv << por << ',' << z << ',' << zm;
       else
         csv << ",,";
       csv << ',' << KE << ',' << W_shear << ',' << (W_shear > 0 ? KE / W_shear : 0.) << ',' << ds << ',' << wall_now()
-          << '\n';
+          << ',' << n_dem << ',' << double(n_dem) / n_el << '\n';
       if (with_cells)
         for (unsigned e = 0; e < n_el; ++e)
           {
@@ -372,6 +420,8 @@ namespace fracas::femdem
             break;
           }
         P.commit_state();
+        if (adaptive.active())
+          switch_points();
         const auto now = clock::now();
         if (rank == 0 && std::chrono::duration<double>(now - last_progress).count() > 30.)
           {
@@ -421,6 +471,8 @@ namespace fracas::femdem
     m.set("shear_modulus_probed", G).set("shear_wave_period_mass_scaled", T1);
     m.set("loading_time_in_shear_periods", T1 > 0 ? t_end / T1 : 0.);
     m.set("imperfect_points", imperfect_points);
+    m.set("adaptive_criterion", adaptive.criterion).set("adaptive_threshold", adaptive.active() ? adaptive.threshold : 0.);
+    m.set("adaptive_switches", switch_requests).set("dem_points_final", dem_points_last);
     m.set("peak_tau_bottom", peak_tau);
     m.set("max_top_bottom_shear_mismatch_after_ramp", max_mismatch_after_ramp);
     m.set("max_kinetic_over_shear_work_after_ramp", max_ke_ratio_after_ramp);

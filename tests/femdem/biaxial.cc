@@ -38,6 +38,7 @@ namespace
   using femdem_test::MpiFixture;
   BOOST_TEST_GLOBAL_FIXTURE(MpiFixture);
   using femdem_test::Columns;
+  using femdem_test::metric;
   using femdem_test::read_csv;
 
   void run(const std::string &text, const std::string &dir, Json &summary)
@@ -62,14 +63,6 @@ namespace
     scene.run(ctx);
   }
 
-  double metric(const Json &summary, const std::string &key)
-  {
-    const std::string js = summary.dump(0);
-    const auto        at = js.find("\"" + key + "\"");
-    if (at == std::string::npos)
-      return NAN;
-    return std::stod(js.substr(js.find(':', at) + 1));
-  }
 
   // 2 x 4 x 1 elements of 10 mm: W = 20 mm, H = 40 mm, T = 10 mm
   const std::string block = R"(

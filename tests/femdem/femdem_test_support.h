@@ -1,10 +1,13 @@
 // Shared pieces of the FEM x DEM scene tests (tests/femdem/*.cc): MPI for deal.II from the Boost.Test
-// arguments, and a reader of the scenes' CSV outputs into named columns (empty cells -> NaN).
+// arguments, a reader of the scenes' CSV outputs into named columns (empty cells -> NaN), and one number
+// of a summary.json.
 #pragma once
 
 #include <boost/test/unit_test.hpp>
 
 #include <deal.II/base/mpi.h>
+
+#include <fracas/core/json.h>
 
 #include <cmath>
 #include <fstream>
@@ -69,5 +72,14 @@ namespace femdem_test
           }
       }
     return cols;
+  }
+  /** The number after "key": in the summary's dump; NaN if the key is not there. */
+  inline double metric(const fracas::Json &summary, const std::string &key)
+  {
+    const std::string js = summary.dump(0);
+    const auto        at = js.find("\"" + key + "\"");
+    if (at == std::string::npos)
+      return NAN;
+    return std::stod(js.substr(js.find(':', at) + 1));
   }
 } // namespace femdem_test

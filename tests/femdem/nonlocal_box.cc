@@ -31,6 +31,7 @@ namespace
   using femdem_test::MpiFixture;
   BOOST_TEST_GLOBAL_FIXTURE(MpiFixture);
   using femdem_test::Columns;
+  using femdem_test::metric;
   using femdem_test::read_csv;
 
   void run(const std::string &text, const std::string &dir, Json &summary)
@@ -98,14 +99,6 @@ subsection Material model
            rve + "end\n";
   }
 
-  double metric(const Json &summary, const std::string &key)
-  {
-    const std::string js = summary.dump(0);
-    const auto        at = js.find("\"" + key + "\"");
-    if (at == std::string::npos)
-      return NAN;
-    return std::stod(js.substr(js.find(':', at) + 1));
-  }
 } // namespace
 
 BOOST_AUTO_TEST_CASE(decorated_dem_box_under_a_uniform_field_is_the_local_box)

@@ -6,7 +6,9 @@
 // (2) DEM cells at the points (100 grains) with one imperfect cell (grains removed): the imperfect
 //     element is the one asked for, the vertical stress stays at p0, the top and bottom shear
 //     reactions agree, and the porosity / coordination / rotation samples are there;
-// (3) a row outside the mesh is refused naming the parameter.
+// (3) a row outside the mesh is refused naming the parameter;
+// (4) adaptive fidelity: the switching rule alone (its measures, the neighbour rule that does not cascade), and a
+//     block whose points start on `dem elastic` and switch to their DEM cells once strained past the threshold.
 #define BOOST_TEST_MODULE femdem_simple_shear
 #include <boost/test/unit_test.hpp>
 
@@ -17,6 +19,7 @@
 #include <fracas/core/driver.h>
 #include <fracas/core/input_error.h>
 #include <fracas/core/json.h>
+#include <fracas/femdem/adaptive_switch.h>
 #include <fracas/femdem/fem_dem_simple_shear.h>
 
 #include <cmath>
@@ -32,6 +35,7 @@ namespace
   using femdem_test::MpiFixture;
   BOOST_TEST_GLOBAL_FIXTURE(MpiFixture);
   using femdem_test::Columns;
+  using femdem_test::metric;
   using femdem_test::read_csv;
 
   void run(const std::string &text, const std::string &dir, Json &summary)
@@ -243,4 +247,150 @@ BOOST_AUTO_TEST_CASE(a_row_outside_the_mesh_is_refused)
       BOOST_TEST_MESSAGE(e.what());
     }
   BOOST_TEST(thrown);
+}
+
+BOOST_AUTO_TEST_CASE(the_adaptive_rule_switches_by_its_measure_and_the_neighbours_of_those_that_meet_it)
+{
+  femdem::AdaptiveSwitch a;
+  a.criterion        = "strain invariant";
+  a.threshold        = 1e-3;
+  a.neighbour_radius = 0.011;
+  // simple shear gamma: e_xy = gamma / 2, sqrt(2/3 e:e) = gamma / sqrt(3)
+  dealii::SymmetricTensor<2, 3> eps, sig;
+  eps[0][1] = 0.5 * 3e-3;
+  BOOST_TEST(a.measure(sig, eps) == 3e-3 / std::sqrt(3.), boost::test_tools::tolerance(1e-12));
+  // q / p of -p I + tau (e_x e_y + e_y e_x): q = sqrt(3) tau
+  femdem::AdaptiveSwitch b = a;
+  b.criterion              = "stress ratio";
+  for (unsigned i = 0; i < 3; ++i)
+    sig[i][i] = -400e3;
+  sig[0][1] = 100e3;
+  BOOST_TEST(b.measure(sig, eps) == std::sqrt(3.) * 100e3 / 400e3, boost::test_tools::tolerance(1e-12));
+
+  // four points 10 mm apart on a line; only the first meets the criterion
+  const std::vector<dealii::Point<3>> x = {dealii::Point<3>(0, 0, 0), dealii::Point<3>(0.01, 0, 0),
+                                           dealii::Point<3>(0.02, 0, 0), dealii::Point<3>(0.03, 0, 0)};
+  const std::vector<bool> none(4, false);
+  auto r = a.requests(none, {2e-3, 0., 0., 0.}, x);
+  BOOST_TEST((r == std::vector<bool>{true, true, false, false})); // itself and its neighbour within 11 mm
+  // the next step: 0 and 1 switched; 1 (switched as a neighbour) does not pass the rule on to 2
+  r = a.requests({true, true, false, false}, {2e-3, 0., 0., 0.}, x);
+  BOOST_TEST((r == std::vector<bool>{false, false, false, false}));
+  // a switched point is never requested again; its unswitched neighbour is
+  r = a.requests({true, false, false, false}, {2e-3, 5e-3, 0., 0.}, x);
+  BOOST_TEST((r == std::vector<bool>{false, true, true, false}));
+  a.criterion = "none";
+  r           = a.requests(none, {2e-3, 2e-3, 2e-3, 2e-3}, x);
+  BOOST_TEST((r == none));
+  // an active rule without the rve-driven material is refused by name
+  a.criterion = "strain invariant";
+  bool thrown = false;
+  try
+    {
+      a.check(nullptr, "Scene/Fem dem simple shear/");
+    }
+  catch (const InputError &e)
+    {
+      thrown = std::string(e.what()).find("Scene/Fem dem simple shear/Adaptive criterion") != std::string::npos;
+    }
+  BOOST_TEST(thrown);
+}
+
+BOOST_AUTO_TEST_CASE(adaptive_block_switches_its_strained_points_to_their_dem_cells)
+{
+  const std::string cell = R"(
+        set Number of grains = 100
+        set Minimum diameter = 0.8e-3
+        set Maximum diameter = 1.0e-3
+        set Size distribution = uniform diameter
+        set Random seed = 3
+        set Unbalanced force tolerance = 0.05
+        set Apply steps = 10
+        set Minimum relaxation steps = 10
+        set Maximum relaxation steps = 500
+)";
+  const double      threshold = 6e-4;
+  const std::string text      = block + R"(
+    set Vertical stress = 416e3
+    set Final shear strain = 2e-3
+    set Loading time = 7.2e-3
+    set Ramp time = 3.6e-3
+    set Time step = 1.2e-4
+    set Mass scaling = 100
+    set Imperfect row = 2
+    set Imperfect column = 2
+    set Imperfect RVE = 2
+    set Output interval = 1
+    set Cell statistics interval = 20
+    set Adaptive criterion = strain invariant
+    set Adaptive threshold = )" + std::to_string(threshold) + R"(
+    set Adaptive target RVE = 3
+)" + fe + R"(
+subsection Material model
+  set Model name = rve-driven
+  subsection Rve-driven
+    set Initial RVE = 1
+    subsection RVE 1
+      set Model name = dem elastic
+      subsection Dem elastic
+)" + cell + R"(
+      end
+    end
+    subsection RVE 2
+      set Model name = DEM
+      subsection DEM
+)" + cell + R"(
+        set Grains removed = 5
+      end
+    end
+    subsection RVE 3
+      set Model name = DEM
+      subsection DEM
+)" + cell + R"(
+      end
+    end
+  end
+end
+)";
+  Json summary;
+  run(text, "femdem_simple_shear_adaptive", summary);
+  const auto s = read_csv("femdem_simple_shear_adaptive/shear.csv");
+  const auto &n_dem = s.at("dem_points");
+  BOOST_TEST(n_dem.front() == 1.); // the imperfect cell only
+  for (std::size_t k = 1; k < n_dem.size(); ++k)
+    BOOST_TEST(n_dem[k] >= n_dem[k - 1]); // a switch is for good
+  BOOST_TEST_MESSAGE("DEM points at the end: " << n_dem.back() << " of 6");
+  BOOST_TEST(n_dem.back() > 1.); // some points passed the threshold ...
+  BOOST_TEST(n_dem.back() < 6.); // ... and some did not
+  BOOST_TEST(std::isfinite(s.at("porosity").back())); // the mean over the DEM cells
+  BOOST_TEST(metric(summary, "dem_points_final") == n_dem.back());
+  // every DEM cell that serves a point was adopted once: the imperfect one at the start, the switched ones after
+  BOOST_TEST(metric(summary, "dem_adoptions") == n_dem.back());
+
+  // per cell: a point on its elastic slot has no cell statistics; a point whose strain invariant was above the
+  // threshold at the sample of step 40 is on its DEM slot (index 2) at step 60
+  const auto c  = read_csv("femdem_simple_shear_adaptive/cells.csv");
+  unsigned   checked_above = 0;
+  for (std::size_t k = 0; k < c.at("row").size(); ++k)
+    {
+      const bool   imperfect = c.at("row")[k] == 2 && c.at("column")[k] == 2;
+      const double slot      = c.at("slot")[k];
+      if (imperfect)
+        BOOST_TEST(slot == 1.);
+      else
+        BOOST_TEST((slot == 0. || slot == 2.));
+      BOOST_TEST(std::isnan(c.at("porosity")[k]) == (slot == 0.));
+      if (c.at("step")[k] != 40 || imperfect)
+        continue;
+      const double exx = c.at("eps_xx")[k], eyy = c.at("eps_yy")[k], exy = 0.5 * c.at("gamma_xy")[k];
+      const double m   = (exx + eyy) / 3.;
+      const double e2  = (exx - m) * (exx - m) + (eyy - m) * (eyy - m) + m * m + 2. * exy * exy;
+      if (std::sqrt(2. / 3. * e2) <= threshold)
+        continue;
+      ++checked_above;
+      for (std::size_t j = 0; j < c.at("row").size(); ++j)
+        if (c.at("step")[j] == 60 && c.at("row")[j] == c.at("row")[k] && c.at("column")[j] == c.at("column")[k])
+          BOOST_TEST(c.at("slot")[j] == 2.);
+    }
+  BOOST_TEST(checked_above > 0u);
 }

@@ -86,7 +86,8 @@ namespace fracas::femdem
                                  dem::CellStatistics &out);
 
   /** Into m (collective): dem_steps, dem_steps_per_rank, dem_steps_max_over_mean, dem_updates,
-      dem_relaxations_not_converged, and with DEM RVEs the grains, the fine and coarse time steps
+      dem_relaxations_not_converged, dem_adoptions, dem_adoption_steps (switched points' cells brought
+      to their state; part of dem_steps), and with DEM RVEs the grains, the fine and coarse time steps
       and alpha of eqs. 2.63-2.66 (coarse_critical_dt: the coarse critical step eq. 2.65 of the
       run, after any mass scaling; xi_c: the coarse damping ratio). */
   void report_dem_metrics(Json &m, const std::vector<const DemRVE<3> *> &dems, double coarse_critical_dt,

@@ -6,6 +6,7 @@
 // inhomogeneous case of the adaptive-fidelity study). Writes history.csv and summary.json (time
 // steps of eqs. 2.63-2.66, DEM cost counters); checkpoints and restarts.
 #include <fracas/core/scene.h>
+#include <fracas/femdem/adaptive_switch.h>
 
 #include <string>
 
@@ -29,8 +30,6 @@ namespace fracas::femdem
     unsigned int max_iterations = 40, stop_after = 0, max_cutbacks = 0;
     std::string  checkpoint_file, restart_file;
     bool         flat_lateral_face = false; // biaxial: the pressure face kept plane and unsheared
-    std::string  criterion = "none";
-    double       threshold = 1e300, neighbour_radius = 0.;
-    unsigned int target_slot = 2;
+    AdaptiveSwitch adaptive;
   };
 } // namespace fracas::femdem

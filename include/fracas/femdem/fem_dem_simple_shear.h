@@ -31,9 +31,16 @@
 // quasi-staticity is the loading time in units of the specimen's shear-wave period; the run reports
 // the kinetic / shear-work ratio and the top-bottom reaction mismatch to show it. No coarse damping.
 //
+// Adaptive fidelity (issue 11 item 4; adaptive_switch.h): with `Adaptive criterion` not none, points start
+// on the `Initial RVE` of the rve-driven material (normally `dem elastic`, the stiffness probed from the
+// cell) and are switched once, by the criterion on their committed state after each step, to `Adaptive
+// target RVE` (a DEM slot), whose cell first adopts the point's state. The imperfect cells start on their
+// own slot. shear.csv gets the number and share of points served by a DEM slot.
+//
 // Files: shear.csv (every `Output interval` steps and at the end), cells.csv (every `Cell
 // statistics interval` steps and at the end: one row per element), summary.json metrics.
 #include <fracas/core/scene.h>
+#include <fracas/femdem/adaptive_switch.h>
 
 #include <memory>
 #include <string>
@@ -67,5 +74,6 @@ namespace fracas::femdem
     double       coarse_damping = 0.;
     unsigned int nx = 5, ny = 12, imperfect_row = 9, imperfect_column = 3, imperfect_slot = 2;
     unsigned int output_interval = 10, stats_interval = 100;
+    AdaptiveSwitch adaptive;
   };
 } // namespace fracas::femdem
