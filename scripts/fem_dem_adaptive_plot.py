@@ -43,6 +43,12 @@ def load_case(out):
 
 
 fig, axes = plt.subplots(len(case_dirs), 3, figsize=(16, 4.4 * len(case_dirs)), squeeze=False)
+# rows of other cases (scripts/fem_dem_adaptive_shear.py: the simple-shear case) are kept, after the footing's
+try:
+    with open(f"{res}/adaptive_fidelity.csv") as old:
+        other_rows = [l for l in old.readlines()[1:] if l.strip() and not l.startswith("footing ")]
+except FileNotFoundError:
+    other_rows = []
 fh = open(f"{res}/adaptive_fidelity.csv", "w")
 fh.write("case,mode,dem_points_final,wall_s,response_rel_diff,threshold,probe_strain,dem_steps,adoptions,"
          "adoption_steps,quasi_newton_iterations,increments_not_converged,cost_ratio_wall,cost_ratio_dem_steps,"
@@ -99,6 +105,7 @@ for (case, data), ax in zip(cases, axes):
     for a in ax:
         a.grid(alpha=0.3); a.legend(fontsize=7)
     ax[0].set_title(f"{case}, equilibrium {ref['tol']:g} p A, at most {ref['max_it']} iterations")
+fh.writelines(other_rows)
 fh.close()
 fig.tight_layout()
 fig.savefig(f"{res}/adaptive_fidelity.png", dpi=120)
