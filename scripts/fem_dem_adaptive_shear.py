@@ -10,7 +10,8 @@ strain gamma (WINDOWS), up to the smallest final gamma of the runs:
 the all_dem_repeat row is the same measure between two realizations of the all-DEM run: what any mode's
 difference must be read against. Cost: DEM steps (adoptions included; deterministic on one thread) and the wall
 time of the loading phase (the preparation, packing probes included, excluded and reported), as ratios
-all DEM / mode. Also: the band row (largest row-mean shear strain at the last common cell sample) and the platen
+all DEM / mode. switches.csv (adaptive runs): each switched point's shear stress before (elastic) and after (its
+first state on the DEM cell): the jump the adoption makes, as (after - before) / before. Also: the band row (largest row-mean shear strain at the last common cell sample) and the platen
 rise (dilatancy) at that sample.
 
 Writes RES/adaptive_fidelity_simple_shear.{csv,md,png} and replaces the rows of case 'simple shear 5x12x1' in
@@ -28,8 +29,10 @@ WINDOWS = [(0.0, 0.01), (0.01, 0.03), (0.03, 0.06), (0.06, 0.11)]
 
 def read(path):
     with open(path) as fh:
-        r = list(csv.DictReader(fh))
-    return {k: np.array([float(x[k]) if x[k] != "" else np.nan for x in r]) for k in r[0]}
+        rd = csv.DictReader(fh)
+        r = list(rd)
+        names = rd.fieldnames
+    return {k: np.array([float(x[k]) if x[k] != "" else np.nan for x in r]) for k in names}
 
 
 runs = []
@@ -45,7 +48,10 @@ for line in open(f"{out}/runs"):
     kv = dict(x.split("=", 1) for x in sets.split(";") if x)
     thr = next((float(v) for k, v in kv.items() if k.endswith("Adaptive threshold")), None)
     probe = next((float(v) for k, v in kv.items() if k.endswith("Probe strain")), None)
-    runs.append(dict(name=name, shear=read(f"{d}/shear.csv"), cells=read(f"{d}/cells.csv"), m=s["metrics"],
+    sw = read(f"{d}/switches.csv") if os.path.exists(f"{d}/switches.csv") else None
+    if sw is not None and not len(sw.get("row", [])):
+        sw = None
+    runs.append(dict(name=name, shear=read(f"{d}/shear.csv"), cells=read(f"{d}/cells.csv"), m=s["metrics"], sw=sw,
                      wall=s["timers"]["wall_s"] - s["timers"]["preparation_s"], prep=s["timers"]["preparation_s"],
                      thr=thr, probe=probe, mode="all_dem" if name.startswith("all_dem") else "adaptive"))
 by = {r["name"]: r for r in runs}
@@ -81,7 +87,12 @@ for r in runs:
     brow, bratio, rise, g_at = band(r)
     sh = r["shear"]
     steps = r["m"]["dem_steps"]
-    rows.append(dict(case=CASE, mode=r["name"], dem_points_final=int(r["m"].get("dem_points_final", sh["dem_points"][-1])),
+    # the shear stress a point sheds (or gains) when its DEM cell takes over: (tau after - tau before) / tau before
+    jumps = (r["sw"]["tau_after"] - r["sw"]["tau_before"]) / np.abs(r["sw"]["tau_before"]) if r["sw"] is not None else None
+    rows.append(dict(case=CASE, switches=0 if jumps is None else len(jumps),
+                     jump_median=np.median(jumps) if jumps is not None else np.nan,
+                     jump_min=np.min(jumps) if jumps is not None else np.nan,
+                     first_switch_gamma=np.min(r["sw"]["gamma"]) if r["sw"] is not None else np.nan, mode=r["name"], dem_points_final=int(r["m"].get("dem_points_final", sh["dem_points"][-1])),
                      wall_s=r["wall"], response_rel_diff=rel.max(), threshold=r["thr"] if r["thr"] else "",
                      probe_strain=r["probe"] if r["probe"] else "", dem_steps=steps,
                      adoptions=r["m"].get("dem_adoptions", 0), adoption_steps=r["m"].get("dem_adoption_steps", 0),
@@ -108,7 +119,8 @@ with open(main_csv, "w", newline="") as fh:
 # ---- this case's own table
 cols = ["mode", "threshold", "probe_strain", "dem_points_final", "dem_share_mean", "dem_steps", "adoptions",
         "adoption_steps", "cost_ratio_dem_steps", "wall_s", "cost_ratio_wall", "response_rel_diff",
-        "response_rel_diff_final", "band_row", "band_ratio", "platen_rise_mm", "gamma_end"]
+        "response_rel_diff_final", "band_row", "band_ratio", "platen_rise_mm", "gamma_end", "switches",
+        "first_switch_gamma", "jump_median", "jump_min"]
 wcols = [f"tau_{a*100:g}_{b*100:.3g}pct_kPa" for a, b in windows]
 with open(f"{res}/adaptive_fidelity_simple_shear.csv", "w") as fh:
     fh.write(",".join(cols + wcols) + "\n")
@@ -125,14 +137,16 @@ with open(f"{res}/adaptive_fidelity_simple_shear.md", "w") as fh:
     fh.write("Window means of tau (kPa) over the shear strain, and the largest relative difference from all DEM:\n\n")
     fh.write("| mode | threshold | probe | " + " | ".join(f"{a*100:g}-{b*100:.3g} %" for a, b in windows)
              + " | max rel. diff | DEM points end | DEM steps | cost ratio (steps) | wall s | cost ratio (wall) "
-               "| band row (x global) | platen rise mm |\n")
-    fh.write("|" + "---|" * (3 + len(windows) + 8) + "\n")
+               "| band row (x global) | platen rise mm | switches: first at gamma, tau jump median / min |\n")
+    fh.write("|" + "---|" * (3 + len(windows) + 9) + "\n")
     for x in rows:
         fh.write(f"| {x['mode']} | {x['threshold']} | {x['probe_strain']} | "
                  + " | ".join(f"{v/1e3:.0f}" for v in x["windows"])
                  + f" | {x['response_rel_diff']*100:.1f} % | {x['dem_points_final']} | {x['dem_steps']:,} | "
                    f"{x['cost_ratio_dem_steps']:.2f} | {x['wall_s']:.0f} | {x['cost_ratio_wall']:.2f} | "
-                   f"{x['band_row']} ({x['band_ratio']:.1f}) | {x['platen_rise_mm']:.2f} |\n")
+                   f"{x['band_row']} ({x['band_ratio']:.1f}) | {x['platen_rise_mm']:.2f} | "
+                   + (f"{x['switches']}: {x['first_switch_gamma']*100:.2f} %, {x['jump_median']*100:+.0f} / "
+                      f"{x['jump_min']*100:+.0f} %" if x["switches"] else "-") + " |\n")
     preps = ", ".join("%s %.1f s" % (x["mode"], x["prep"]) for x in rows)
     fh.write(f"\nCommon range: gamma up to {g_end*100:.2f} % (the smallest final gamma of the runs); band row and "
              f"platen rise at the last cell sample in it. Preparation (packing load, stiffness probes) excluded from "

@@ -18,7 +18,7 @@ OUT=${OUT:-out-fem-dem/adaptive_shear}
 RES=${RES:-results}
 JOBS=${JOBS:-2}
 export SKIP_EXISTING=${SKIP_EXISTING:-0}
-MODES=${MODES:-"adaptive_5e-4:5e-4:2e-5 adaptive_secant_5e-4:5e-4:5e-4 adaptive_secant_1e-3:1e-3:1e-3 adaptive_secant_2e-3:2e-3:2e-3"}
+MODES=${MODES:-"adaptive_5e-4:5e-4:2e-5 adaptive_5e-3:5e-3:2e-5 adaptive_secant_5e-4:5e-4:5e-4 adaptive_secant_1e-3:1e-3:1e-3 adaptive_secant_2e-3:2e-3:2e-3 adaptive_secant_5e-3:5e-3:5e-3"}
 mkdir -p "$OUT" "$RES" out-fem-dem/simple_shear/packing
 if [ ! -f out-fem-dem/simple_shear/packing.state ]; then
   $FD prm/fem_dem_simple_shear_packing.prm --output-dir out-fem-dem/simple_shear/packing > out-fem-dem/simple_shear/packing/log

@@ -220,33 +220,64 @@ namespace fracas::femdem
 
     // ---- adaptive fidelity: the rule on each element's committed point, gathered by element so that
     //      every rank decides the same; each rank requests the switches of its own points. A point on a
-    //      DEM slot (the imperfect cells, the switched ones) counts as switched.
-    std::vector<double>           adaptive_values(2 * n_el);
+    //      DEM slot (the imperfect cells, the switched ones) counts as switched. switches.csv has one row
+    //      per switch: the point's stress before (its last committed elastic state) and after (its first
+    //      committed state on the DEM cell, one step later), the jump an adoption makes.
+    constexpr unsigned            n_av = 5; // switched, measure, sigma_xy, sigma_yy, mean stress
+    std::vector<double>           adaptive_values(n_av * n_el);
     std::vector<dealii::Point<3>> centres(n_el);
     for (unsigned e = 0; e < n_el; ++e)
       centres[e] = dealii::Point<3>((e % nx + 0.5) * hx, (e / nx + 0.5) * hy, 0.5 * thickness);
-    unsigned long switch_requests = 0;
-    auto          switch_points   = [&]() {
+    unsigned long         switch_requests = 0;
+    double                max_switch_jump = 0.; // max |tau after - tau before| / p0 over the switches
+    std::vector<unsigned> pending;              // elements requested at the last call
+    std::vector<double>   pending_before;       // their values then (n_av each)
+    std::ofstream         scsv;
+    if (adaptive.active() && rank == 0)
+      {
+        scsv.open(dir + "/switches.csv");
+        scsv << std::setprecision(10)
+             << "step_requested,gamma,row,column,measure,tau_before,tau_after,sigma_yy_before,sigma_yy_after,"
+                "mean_stress_before,mean_stress_after\n";
+      }
+    auto switch_points = [&](const unsigned long step, const double gamma) {
       std::fill(adaptive_values.begin(), adaptive_values.end(), 0.);
       P.for_each_point([&](const dealii::Point<3> &c, double, const QuadraturePointState<3> &q) {
         const auto [col, row] = column_row(c);
         const auto slot       = static_cast<unsigned>(q.committed[0]);
-        double    *v          = &adaptive_values[2 * (row * nx + col)];
+        double    *v          = &adaptive_values[n_av * (row * nx + col)];
         v[0] = slot + 1 == adaptive.target_slot || (slot < grains_of_slot.size() && grains_of_slot[slot] > 0) ? 1. : 0.;
         v[1] = adaptive.measure(q.stress, q.strain);
+        v[2] = q.stress[0][1], v[3] = q.stress[1][1], v[4] = -dealii::trace(q.stress) / 3.;
       });
       MPI_Allreduce(MPI_IN_PLACE, adaptive_values.data(), adaptive_values.size(), MPI_DOUBLE, MPI_SUM, comm);
+      for (unsigned k = 0; k < pending.size(); ++k)
+        {
+          const double *b = &pending_before[n_av * k], *v = &adaptive_values[n_av * pending[k]];
+          max_switch_jump = std::max(max_switch_jump, std::abs(v[2] - b[2]) / p0);
+          if (rank == 0)
+            scsv << step - 1 << ',' << b[0] << ',' << pending[k] / nx + 1 << ',' << pending[k] % nx + 1 << ',' << b[1]
+                 << ',' << b[2] << ',' << v[2] << ',' << b[3] << ',' << v[3] << ',' << b[4] << ',' << v[4] << '\n';
+        }
+      pending.clear(), pending_before.clear();
       std::vector<bool>   sw(n_el);
       std::vector<double> measures(n_el);
       for (unsigned e = 0; e < n_el; ++e)
-        sw[e] = adaptive_values[2 * e] > 0.5, measures[e] = adaptive_values[2 * e + 1];
+        sw[e] = adaptive_values[n_av * e] > 0.5, measures[e] = adaptive_values[n_av * e + 1];
       const std::vector<bool> req = adaptive.requests(sw, measures, centres);
       P.for_each_point([&](const dealii::Point<3> &c, double, const QuadraturePointState<3> &q) {
         const auto [col, row] = column_row(c);
         if (req[row * nx + col])
           rd->request_switch(static_cast<unsigned>(q.committed[1]), adaptive.target_slot - 1);
       });
-      switch_requests += std::count(req.begin(), req.end(), true);
+      for (unsigned e = 0; e < n_el; ++e)
+        if (req[e])
+          {
+            pending.push_back(e);
+            pending_before.insert(pending_before.end(), &adaptive_values[n_av * e], &adaptive_values[n_av * e] + n_av);
+            pending_before[pending_before.size() - n_av] = gamma; // the slot flag's place: gamma at the request
+          }
+      switch_requests += pending.size();
     };
 
     // ---- start: u = 0, the points at their packing's stress
@@ -421,7 +452,7 @@ namespace fracas::femdem
           }
         P.commit_state();
         if (adaptive.active())
-          switch_points();
+          switch_points(n + 1, U[top_x] / height);
         const auto now = clock::now();
         if (rank == 0 && std::chrono::duration<double>(now - last_progress).count() > 30.)
           {
@@ -473,6 +504,7 @@ namespace fracas::femdem
     m.set("imperfect_points", imperfect_points);
     m.set("adaptive_criterion", adaptive.criterion).set("adaptive_threshold", adaptive.active() ? adaptive.threshold : 0.);
     m.set("adaptive_switches", switch_requests).set("dem_points_final", dem_points_last);
+    m.set("adaptive_max_switch_shear_jump_over_p0", max_switch_jump);
     m.set("peak_tau_bottom", peak_tau);
     m.set("max_top_bottom_shear_mismatch_after_ramp", max_mismatch_after_ramp);
     m.set("max_kinetic_over_shear_work_after_ramp", max_ke_ratio_after_ramp);

@@ -393,4 +393,16 @@ end
           BOOST_TEST(c.at("slot")[j] == 2.);
     }
   BOOST_TEST(checked_above > 0u);
+
+  // switches.csv: one row per switched point (none was pending at the end here), each above the threshold when
+  // requested, with its shear stress before (elastic) and after (its first state on the DEM cell)
+  const auto w = read_csv("femdem_simple_shear_adaptive/switches.csv");
+  BOOST_TEST(w.at("row").size() == static_cast<std::size_t>(n_dem.back() - 1.));
+  for (std::size_t k = 0; k < w.at("row").size(); ++k)
+    {
+      BOOST_TEST(w.at("measure")[k] > threshold);
+      BOOST_TEST(!(w.at("row")[k] == 2 && w.at("column")[k] == 2));
+      BOOST_TEST(std::isfinite(w.at("tau_before")[k]));
+      BOOST_TEST(std::isfinite(w.at("tau_after")[k]));
+    }
 }
