@@ -11,8 +11,10 @@ the all_dem_repeat row is the same measure between two realizations of the all-D
 difference must be read against. Cost: DEM steps (adoptions included; deterministic on one thread) and the wall
 time of the loading phase (the preparation, packing probes included, excluded and reported), as ratios
 all DEM / mode. switches.csv (adaptive runs): each switched point's shear stress before (elastic) and after (its
-first state on the DEM cell): the jump the adoption makes, as (after - before) / before. Also: the band row (largest row-mean shear strain at the last common cell sample) and the platen
-rise (dilatancy) at that sample.
+first state on the DEM cell): the jump the adoption makes, as (after - before) / before. Also: the band row
+(largest row-mean shear strain at the last common cell sample) and the platen rise (dilatancy) at that sample,
+and the standard deviation of the raw tau from gamma = 3 % to the end of the common range (how much the curve
+rattles about its means).
 
 Writes RES/adaptive_fidelity_simple_shear.{csv,md,png} and replaces the rows of case 'simple shear 5x12x1' in
 RES/adaptive_fidelity.csv (the footing rows are left as they are)."""
@@ -89,7 +91,9 @@ for r in runs:
     steps = r["m"]["dem_steps"]
     # the shear stress a point sheds (or gains) when its DEM cell takes over: (tau after - tau before) / tau before
     jumps = (r["sw"]["tau_after"] - r["sw"]["tau_before"]) / np.abs(r["sw"]["tau_before"]) if r["sw"] is not None else None
-    rows.append(dict(case=CASE, switches=0 if jumps is None else len(jumps),
+    g, t = sh["gamma"], sh["tau_bottom"]
+    late = (g >= 0.03) & (g < g_end)
+    rows.append(dict(case=CASE, tau_std_late=t[late].std(), switches=0 if jumps is None else len(jumps),
                      jump_median=np.median(jumps) if jumps is not None else np.nan,
                      jump_min=np.min(jumps) if jumps is not None else np.nan,
                      first_switch_gamma=np.min(r["sw"]["gamma"]) if r["sw"] is not None else np.nan, mode=r["name"], dem_points_final=int(r["m"].get("dem_points_final", sh["dem_points"][-1])),
@@ -119,7 +123,7 @@ with open(main_csv, "w", newline="") as fh:
 # ---- this case's own table
 cols = ["mode", "threshold", "probe_strain", "dem_points_final", "dem_share_mean", "dem_steps", "adoptions",
         "adoption_steps", "cost_ratio_dem_steps", "wall_s", "cost_ratio_wall", "response_rel_diff",
-        "response_rel_diff_final", "band_row", "band_ratio", "platen_rise_mm", "gamma_end", "switches",
+        "response_rel_diff_final", "band_row", "band_ratio", "platen_rise_mm", "gamma_end", "tau_std_late", "switches",
         "first_switch_gamma", "jump_median", "jump_min"]
 wcols = [f"tau_{a*100:g}_{b*100:.3g}pct_kPa" for a, b in windows]
 with open(f"{res}/adaptive_fidelity_simple_shear.csv", "w") as fh:
@@ -137,13 +141,14 @@ with open(f"{res}/adaptive_fidelity_simple_shear.md", "w") as fh:
     fh.write("Window means of tau (kPa) over the shear strain, and the largest relative difference from all DEM:\n\n")
     fh.write("| mode | threshold | probe | " + " | ".join(f"{a*100:g}-{b*100:.3g} %" for a, b in windows)
              + " | max rel. diff | DEM points end | DEM steps | cost ratio (steps) | wall s | cost ratio (wall) "
-               "| band row (x global) | platen rise mm | switches: first at gamma, tau jump median / min |\n")
-    fh.write("|" + "---|" * (3 + len(windows) + 9) + "\n")
+               "| tau std from 3 % (kPa) | band row (x global) | platen rise mm | switches: first at gamma, tau jump median / min |\n")
+    fh.write("|" + "---|" * (3 + len(windows) + 10) + "\n")
     for x in rows:
         fh.write(f"| {x['mode']} | {x['threshold']} | {x['probe_strain']} | "
                  + " | ".join(f"{v/1e3:.0f}" for v in x["windows"])
                  + f" | {x['response_rel_diff']*100:.1f} % | {x['dem_points_final']} | {x['dem_steps']:,} | "
                    f"{x['cost_ratio_dem_steps']:.2f} | {x['wall_s']:.0f} | {x['cost_ratio_wall']:.2f} | "
+                   f"{x['tau_std_late']/1e3:.0f} | "
                    f"{x['band_row']} ({x['band_ratio']:.1f}) | {x['platen_rise_mm']:.2f} | "
                    + (f"{x['switches']}: {x['first_switch_gamma']*100:.2f} %, {x['jump_median']*100:+.0f} / "
                       f"{x['jump_min']*100:+.0f} %" if x["switches"] else "-") + " |\n")
