@@ -27,14 +27,9 @@ namespace femdem_test
     }
   };
 
-  /** The Rve-driven subsection of the tests' DEM points: one 100-grain cell (0.8-1.0 mm, seed 3),
-      loose relaxation (I_uf 0.05, 10-500 steps); to be placed inside 'subsection Material model'. */
-  inline const std::string small_dem_rve = R"(
-  subsection Rve-driven
-    set Initial RVE = 1
-    subsection RVE 1
-      set Model name = DEM
-      subsection DEM
+  /** The entries of the tests' DEM cell: 100 grains (0.8-1.0 mm, seed 3), loose relaxation (I_uf 0.05,
+      10-500 steps); to be placed inside a `DEM` or `Dem elastic` subsection. */
+  inline const std::string small_dem_cell = R"(
         set Number of grains = 100
         set Minimum diameter = 0.8e-3
         set Maximum diameter = 1.0e-3
@@ -44,7 +39,16 @@ namespace femdem_test
         set Apply steps = 10
         set Minimum relaxation steps = 10
         set Maximum relaxation steps = 500
-      end
+)";
+
+  /** The Rve-driven subsection of the tests' DEM points: one such cell; to be placed inside
+      'subsection Material model'. */
+  inline const std::string small_dem_rve = R"(
+  subsection Rve-driven
+    set Initial RVE = 1
+    subsection RVE 1
+      set Model name = DEM
+      subsection DEM)" + small_dem_cell + R"(      end
     end
   end
 )";

@@ -147,17 +147,7 @@ end
 
 BOOST_AUTO_TEST_CASE(dem_block_holds_p0_and_the_imperfect_cell_is_where_asked)
 {
-  const std::string cell = R"(
-        set Number of grains = 100
-        set Minimum diameter = 0.8e-3
-        set Maximum diameter = 1.0e-3
-        set Size distribution = uniform diameter
-        set Random seed = 3
-        set Unbalanced force tolerance = 0.05
-        set Apply steps = 10
-        set Minimum relaxation steps = 10
-        set Maximum relaxation steps = 500
-)";
+  const std::string &cell = femdem_test::small_dem_cell;
   // mass scaling 100: critical step ~0.15 ms, the layer's shear period ~1.8 ms; 4 periods to 0.2 %
   const std::string text = block + R"(
     set Vertical stress = 416e3
@@ -298,17 +288,7 @@ BOOST_AUTO_TEST_CASE(the_adaptive_rule_switches_by_its_measure_and_the_neighbour
 
 BOOST_AUTO_TEST_CASE(adaptive_block_switches_its_strained_points_to_their_dem_cells)
 {
-  const std::string cell = R"(
-        set Number of grains = 100
-        set Minimum diameter = 0.8e-3
-        set Maximum diameter = 1.0e-3
-        set Size distribution = uniform diameter
-        set Random seed = 3
-        set Unbalanced force tolerance = 0.05
-        set Apply steps = 10
-        set Minimum relaxation steps = 10
-        set Maximum relaxation steps = 500
-)";
+  const std::string &cell = femdem_test::small_dem_cell;
   const double      threshold = 6e-4;
   const std::string text      = block + R"(
     set Vertical stress = 416e3
