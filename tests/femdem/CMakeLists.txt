@@ -18,6 +18,11 @@ add_test(NAME femdem_rod_ranks
 set_tests_properties(femdem_rod_ranks PROPERTIES LABELS "mpi;fast")
 # The simple-shear shear band (seed §2.3.4) on a tiny block: periodic ties, p0 held, reactions, imperfect cell.
 fracas_add_unit_test(femdem_simple_shear simple_shear.cc LIBS fracas_femdem)
+# Adaptive fidelity in the simple-shear scene on 1 and 2 ranks: the same points switch at the same steps, the same curve.
+add_test(NAME femdem_simple_shear_adaptive_ranks
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/simple_shear_ranks.sh $<TARGET_FILE:fracas-femdem>
+          ${CMAKE_SOURCE_DIR}/prm/fem_dem_simple_shear_adaptive.prm ${CMAKE_CURRENT_BINARY_DIR}/simple_shear_ranks ${FRACAS_MPIEXEC})
+set_tests_properties(femdem_simple_shear_adaptive_ranks PROPERTIES LABELS "mpi;fast")
 # The nonlocal strain-increment decorator around rve-driven in an explicit FEM x DEM box (seed eq. 2.58).
 fracas_add_unit_test(femdem_nonlocal_box nonlocal_box.cc LIBS fracas_femdem)
 # The plane-strain biaxial scene (seed §2.3.5) on tiny blocks: plane strain, confinement held, reactions, bad input.
