@@ -7,8 +7,9 @@
 # scripts/fem_dem_adaptive_shear.py writes results/adaptive_fidelity_simple_shear.{md,csv,png} and the case's
 # rows of results/adaptive_fidelity.csv.
 # MODES: name:threshold:probe ... (probe: the elastic phase's probe strain; the secant variant probes at the
-# threshold). JOBS runs that many at once, each on one thread; SKIP_EXISTING=1 keeps runs that have a
-# summary.json; NO_RUN=1 only analyses. Run from the repository root after building
+# threshold). SET: ';'-separated --set arguments for every run (another specimen, e.g. the tall one of
+# results/adaptive_fidelity.md); TAG suffixes the result names (adaptive_fidelity_simple_shear$TAG.*). JOBS runs
+# that many at once, each on one thread; SKIP_EXISTING=1 keeps runs that have a summary.json; NO_RUN=1 only analyses. Run from the repository root after building
 # (cmake --build build --target fracas-femdem).
 set -euo pipefail
 B=${BUILD:-build}
@@ -26,12 +27,13 @@ fi
 S="Scene/Fem dem simple shear"
 E="Material model/Rve-driven/RVE 1/Dem elastic"
 # one line per run: name|prm|--set arguments (';'-separated)
+ALL=${SET:+$SET;}
 {
-  echo "all_dem|prm/fem_dem_simple_shear.prm|"
-  echo "all_dem_repeat|prm/fem_dem_simple_shear.prm|$S/Time step=0.99e-3"
+  echo "all_dem|prm/fem_dem_simple_shear.prm|${SET:-}"
+  echo "all_dem_repeat|prm/fem_dem_simple_shear.prm|$ALL$S/Time step=0.99e-3"
   for m in $MODES; do
     IFS=: read -r name thr probe <<< "$m"
-    echo "$name|prm/fem_dem_simple_shear_adaptive.prm|$S/Adaptive threshold=$thr;$E/Probe strain=$probe"
+    echo "$name|prm/fem_dem_simple_shear_adaptive.prm|$ALL$S/Adaptive threshold=$thr;$E/Probe strain=$probe"
   done
 } > "$OUT/runs"
 run_one() {
@@ -48,4 +50,4 @@ export -f run_one
 if [ -z "${NO_RUN:-}" ]; then
   tr '\n' '\0' < "$OUT/runs" | xargs -0 -P "$JOBS" -I{} bash -c 'run_one "$1" "$2"' _ {} "$OUT"
 fi
-/usr/bin/python3 scripts/fem_dem_adaptive_shear.py "$OUT" "$RES" "$(git rev-parse --short HEAD)"
+/usr/bin/python3 scripts/fem_dem_adaptive_shear.py "$OUT" "$RES" "$(git rev-parse --short HEAD)" "${TAG:-}"
