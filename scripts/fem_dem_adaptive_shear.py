@@ -19,7 +19,7 @@ rattles about its means).
 Arguments: OUT RES COMMIT [TAG]. Writes RES/adaptive_fidelity_simple_shear TAG .{csv,md,png} and replaces the rows of
 case 'simple shear NXxNYx1' (the mesh of the all-DEM run's parameters.prm) in
 RES/adaptive_fidelity.csv (the footing rows are left as they are)."""
-import csv, json, os, sys
+import csv, json, os, sys, textwrap
 import numpy as np
 import matplotlib
 matplotlib.use("Agg")
@@ -193,7 +193,8 @@ ax[2].axvline(5, color="r", lw=0.8, ls=":")
 ax[2].set(xscale="log", xlabel="cost ratio all DEM / mode (DEM steps)", ylabel="max window difference (%)",
           title="accuracy against cost (target: right of 5, below 2)")
 ax[0].legend(fontsize=7)
-fig.suptitle(f"Adaptive fidelity on example (c), {CASE}: {cmd}, commit {commit}", fontsize=9)
+fig.suptitle("\n".join(textwrap.wrap(f"Adaptive fidelity on example (c), {CASE}: {cmd}, commit {commit}", 200)),
+             fontsize=9)
 fig.tight_layout()
 fig.savefig(f"{res}/adaptive_fidelity_simple_shear{tag}.png", dpi=110)
 for x in rows:
