@@ -17,7 +17,7 @@ and the standard deviation of the raw tau from gamma = 3 % to the end of the com
 rattles about its means).
 
 Arguments: OUT RES COMMIT [TAG]. Writes RES/adaptive_fidelity_simple_shear TAG .{csv,md,png} and replaces the rows of
-case 'simple shear NXxNYx1' (the mesh of the all-DEM run's parameters.prm) in
+case 'simple shear NXxNYx1 [TAG]' (the mesh of the all-DEM run's parameters.prm, and the tag) in
 RES/adaptive_fidelity.csv (the footing rows are left as they are)."""
 import csv, json, os, sys, textwrap
 import numpy as np
@@ -69,7 +69,7 @@ for line in open(f"{out}/runs"):
 by = {r["name"]: r for r in runs}
 nx = prm_value(f"{out}/all_dem/parameters.prm", "Elements across")
 ny = prm_value(f"{out}/all_dem/parameters.prm", "Elements over height")
-CASE = f"simple shear {nx}x{ny}x1"
+CASE = f"simple shear {nx}x{ny}x1" + (f" {tag.lstrip('_')}" if tag else "")  # the tag tells sets of one mesh apart
 ref = by["all_dem"]
 g_end = min(r["shear"]["gamma"][-1] for r in runs)
 windows = [(a, min(b, g_end)) for a, b in WINDOWS if a < g_end]
