@@ -139,12 +139,22 @@ namespace fracas::femdem
     return dems;
   }
 
+  DemCounterTotals dem_counter_totals(const std::vector<const DemRVE<3> *> &dems)
+  {
+    DemCounterTotals t;
+    for (auto *x : dems)
+      {
+        const auto &c = x->counters();
+        t.updates += c.updates, t.steps += c.steps, t.unconverged += c.unconverged;
+        t.adoptions += c.adoptions, t.adoption_steps += c.adoption_steps;
+      }
+    return t;
+  }
+
   unsigned long dem_steps(const std::vector<const DemRVE<3> *> &dems)
   {
-    unsigned long n = 0;
-    for (auto *x : dems)
-      n += x->counters().steps + x->counters().adoption_steps;
-    return n;
+    const DemCounterTotals t = dem_counter_totals(dems);
+    return t.steps + t.adoption_steps;
   }
 
   bool committed_cell_statistics(const rve::RveDriven<3> &rd, const QuadraturePointState<3> &q, dem::CellStatistics &out)
@@ -176,14 +186,11 @@ namespace fracas::femdem
     m.set("dem_steps", static_cast<unsigned long>(total));
     m.set("dem_steps_per_rank", std::vector<double>(per_rank.begin(), per_rank.end()));
     m.set("dem_steps_max_over_mean", mean > 0 ? mx / mean : 1.);
-    unsigned long updates = 0, unconv = 0, adoptions = 0, adoption_steps = 0;
-    for (auto *x : dems)
-      updates += x->counters().updates, unconv += x->counters().unconverged, adoptions += x->counters().adoptions,
-        adoption_steps += x->counters().adoption_steps;
-    m.set("dem_updates", dealii::Utilities::MPI::sum(updates, comm));
-    m.set("dem_relaxations_not_converged", dealii::Utilities::MPI::sum(unconv, comm));
-    m.set("dem_adoptions", dealii::Utilities::MPI::sum(adoptions, comm));
-    m.set("dem_adoption_steps", dealii::Utilities::MPI::sum(adoption_steps, comm)); // part of dem_steps
+    const DemCounterTotals c = dem_counter_totals(dems);
+    m.set("dem_updates", dealii::Utilities::MPI::sum(c.updates, comm));
+    m.set("dem_relaxations_not_converged", dealii::Utilities::MPI::sum(c.unconverged, comm));
+    m.set("dem_adoptions", dealii::Utilities::MPI::sum(c.adoptions, comm));
+    m.set("dem_adoption_steps", dealii::Utilities::MPI::sum(c.adoption_steps, comm)); // part of dem_steps
     if (!dems.empty())
       {
         // time steps at both scales (seed eqs. 2.63-2.66)
@@ -199,7 +206,7 @@ namespace fracas::femdem
         m.set("omega_max_fine", cd.omega_max).set("omega_max_coarse", w_c);
         m.set("coarse_critical_time_step_damped_eq_2_65", dtc);
         m.set("alpha_eq_2_66", psi * cd.omega_max / w_c).set("psi_eq_2_66", psi);
-        m.set("fine_steps_per_coarse_step_per_point", updates > 0 ? double(mine) / double(updates) : 0.);
+        m.set("fine_steps_per_coarse_step_per_point", c.updates > 0 ? double(mine) / double(c.updates) : 0.);
         m.set("dem_density_scaling", cs.density_scaling);
       }
   }

@@ -3,6 +3,7 @@
 
 #include <fracas/core/input_error.h>
 #include <fracas/femdem/dem_rve.h>
+#include <fracas/femdem/explicit_box.h>
 #include <fracas/femdem/fem_dem_scene.h>
 #include <fracas/femdem/quasi_static_box.h>
 #include <fracas/femdem/rve_lookup.h>
@@ -218,12 +219,6 @@ namespace fracas::femdem
               break;
             }
         }
-    auto dem_steps = [&]() {
-      unsigned long n = 0;
-      for (auto *x : dems)
-        n += x->counters().steps + x->counters().adoption_steps;
-      return n;
-    };
     const unsigned int n_inc_total = static_cast<unsigned int>(std::ceil(final_strain / strain_increment - 1e-9));
     unsigned long      not_converged = 0;
     const unsigned int first         = box.n_increments() + 1;
@@ -269,7 +264,7 @@ namespace fracas::femdem
         h << k << ',' << lambda << ',' << response << ',' << box.last_iterations() << ',' << (ok ? 1 : 0) << ','
           << box.residual_norm() << ',' << s[0][0] << ',' << s[1][1] << ',' << s[2][2] << ',' << s[0][1] << ','
           << s[1][2] << ',' << s[0][2] << ',' << e[0][0] << ',' << e[1][1] << ',' << e[0][1] << ',' << n_dem << ','
-          << double(n_dem) / box.n_points() << ',' << dem_steps() << ',' << wall << ',' << e[2][2] << ',' << e[1][2]
+          << double(n_dem) / box.n_points() << ',' << femdem::dem_steps(dems) << ',' << wall << ',' << e[2][2] << ',' << e[1][2]
           << ',' << e[0][2] << '\n';
         h.flush();
         if (stop_after > 0 && k >= stop_after)
@@ -285,13 +280,11 @@ namespace fracas::femdem
         m.set("test", test).set("elements", box.n_points()).set("increments", box.n_increments());
         m.set("increments_not_converged", not_converged).set("quasi_newton_iterations", box.total_iterations());
         m.set("increment_cutbacks", box.n_cutbacks_made());
-        m.set("dem_steps", dem_steps());
-        unsigned long updates = 0, unconv = 0, adoptions = 0, adoption_steps = 0;
-        for (auto *x : dems)
-          updates += x->counters().updates, unconv += x->counters().unconverged, adoptions += x->counters().adoptions,
-            adoption_steps += x->counters().adoption_steps;
-        m.set("dem_updates", updates).set("dem_relaxations_not_converged", unconv).set("dem_adoptions", adoptions);
-        m.set("dem_adoption_steps", adoption_steps); // part of dem_steps: bringing switched cells to their state
+        const DemCounterTotals c = dem_counter_totals(dems);
+        m.set("dem_steps", c.steps + c.adoption_steps);
+        m.set("dem_updates", c.updates).set("dem_relaxations_not_converged", c.unconverged);
+        m.set("dem_adoptions", c.adoptions);
+        m.set("dem_adoption_steps", c.adoption_steps); // part of dem_steps: bringing switched cells to their state
         const DemCellData *cd = !dems.empty() ? &dems.front()->data() : elastic ? &elastic->data() : nullptr;
         if (cd)
           {

@@ -81,6 +81,22 @@ subsection Finite elements
 end
 )";
 
+  // the DEM blocks' loading: mass scaling 100 (critical step ~0.15 ms, the layer's shear period ~1.8 ms),
+  // 4 periods to 0.2 %, the imperfect cell at row 2, column 2 (slot 2), every step in shear.csv
+  const std::string dem_loading = R"(
+    set Vertical stress = 416e3
+    set Final shear strain = 2e-3
+    set Loading time = 7.2e-3
+    set Ramp time = 3.6e-3
+    set Time step = 1.2e-4
+    set Mass scaling = 100
+    set Imperfect row = 2
+    set Imperfect column = 2
+    set Imperfect RVE = 2
+    set Output interval = 1
+    set Cell statistics interval = 20
+)";
+
   /** The ties, the fixed bottom and the prescribed top in nodes.csv (SolidProblem's vector). */
   void check_nodes(const std::string &dir, const double u_top, const unsigned nx, const unsigned ny)
   {
@@ -148,20 +164,7 @@ end
 BOOST_AUTO_TEST_CASE(dem_block_holds_p0_and_the_imperfect_cell_is_where_asked)
 {
   const std::string &cell = femdem_test::small_dem_cell;
-  // mass scaling 100: critical step ~0.15 ms, the layer's shear period ~1.8 ms; 4 periods to 0.2 %
-  const std::string text = block + R"(
-    set Vertical stress = 416e3
-    set Final shear strain = 2e-3
-    set Loading time = 7.2e-3
-    set Ramp time = 3.6e-3
-    set Time step = 1.2e-4
-    set Mass scaling = 100
-    set Imperfect row = 2
-    set Imperfect column = 2
-    set Imperfect RVE = 2
-    set Output interval = 1
-    set Cell statistics interval = 20
-)" + fe + R"(
+  const std::string text = block + dem_loading + fe + R"(
 subsection Material model
   set Model name = rve-driven
   subsection Rve-driven
@@ -290,18 +293,7 @@ BOOST_AUTO_TEST_CASE(adaptive_block_switches_its_strained_points_to_their_dem_ce
 {
   const std::string &cell = femdem_test::small_dem_cell;
   const double      threshold = 6e-4;
-  const std::string text      = block + R"(
-    set Vertical stress = 416e3
-    set Final shear strain = 2e-3
-    set Loading time = 7.2e-3
-    set Ramp time = 3.6e-3
-    set Time step = 1.2e-4
-    set Mass scaling = 100
-    set Imperfect row = 2
-    set Imperfect column = 2
-    set Imperfect RVE = 2
-    set Output interval = 1
-    set Cell statistics interval = 20
+  const std::string text      = block + dem_loading + R"(
     set Adaptive criterion = strain invariant
     set Adaptive threshold = )" + std::to_string(threshold) + R"(
     set Adaptive target RVE = 3

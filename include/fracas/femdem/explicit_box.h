@@ -79,6 +79,12 @@ namespace fracas::femdem
   std::vector<const DemRVE<3> *> dem_rves(const rve::RveDriven<3> *rd);
   /** Refuses, naming `param`, a slot (1-based, as in the prm) that Material model/Rve-driven does not have. */
   void require_rve_slot(const rve::RveDriven<3> &rd, unsigned int slot, const std::string &param);
+  /** The counters of these RVEs summed, on this rank. */
+  struct DemCounterTotals
+  {
+    unsigned long updates = 0, steps = 0, unconverged = 0, adoptions = 0, adoption_steps = 0;
+  };
+  DemCounterTotals dem_counter_totals(const std::vector<const DemRVE<3> *> &dems);
   /** DEM steps (relaxation + adoption) of these RVEs on this rank. */
   unsigned long dem_steps(const std::vector<const DemRVE<3> *> &dems);
   /** Statistics of the point's committed DEM cell; false if the point is not served by a DEM RVE. */
