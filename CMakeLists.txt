@@ -34,7 +34,15 @@ file(GLOB FRACAS_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/source/output/*.cc)
 add_library(fracas_core SHARED ${FRACAS_CORE_SOURCES})
 target_include_directories(fracas_core PUBLIC ${CMAKE_SOURCE_DIR}/include)
-target_link_libraries(fracas_core Eigen3::Eigen)
+# SuiteSparse CHOLMOD (libsuitesparse-dev, which libdeal.ii-dev pulls in): the sparse Cholesky
+# of Quasi-static newton/Direct solver package = cholmod.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+find_library(CHOLMOD_LIBRARY cholmod)
+if(NOT CHOLMOD_INCLUDE_DIR OR NOT CHOLMOD_LIBRARY)
+  message(FATAL_ERROR "fracas needs SuiteSparse CHOLMOD (Debian libsuitesparse-dev; scripts/install-deps)")
+endif()
+target_include_directories(fracas_core PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(fracas_core Eigen3::Eigen ${CHOLMOD_LIBRARY})
 deal_ii_setup_target(fracas_core)
 
 # Subsystems (DEM, HRSA, Dafalias-Manzari, ...) live in source/<name>/ with their own

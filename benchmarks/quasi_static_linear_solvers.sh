@@ -37,19 +37,7 @@ for spec in $MESHES; do
       tail -1 $CSV.tmp
       continue
     fi
-    /usr/bin/python3 - "$d" "$OUT/$mesh-klu" "$mesh,$OPEN" "$solver" >> $CSV.tmp <<'EOF'
-import csv, json, sys
-d, ref, mesh, solver = sys.argv[1:]
-s = json.load(open(d + "/summary.json"))
-def loads(p):
-    return [float(r["reaction_load_y"]) for r in csv.DictReader(open(p + "/history.csv"))]
-a, b = loads(d), loads(ref)
-n = min(len(a), len(b))
-diff = max(abs(x - y) for x, y in zip(a[:n], b[:n])) / max(abs(y) for y in b[:n])
-print("%s,%s,%d,%d,%.2f,%.2f,%d,%d,%.3g,%.2g" % (mesh, solver, s["dofs"], s["steps"], s["wall_s"],
-      s["timers"]["linear solve"], s["linear_solves"], s["linear_factorizations"],
-      s["linear_iterations_per_solve"], diff))
-EOF
+    /usr/bin/python3 benchmarks/quasi_static_row.py "$d" "$OUT/$mesh-klu" "$mesh,$OPEN" "$solver" >> $CSV.tmp
     tail -1 $CSV.tmp
   done
 done

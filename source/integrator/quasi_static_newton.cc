@@ -35,6 +35,7 @@
 #include <deal.II/base/utilities.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/solver_gmres.h>
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
@@ -42,6 +43,7 @@
 #include <fracas/core/input_error.h>
 #include <fracas/fe/solid_problem.h>
 #include <fracas/fe/staggered_nonlocal.h>
+#include <fracas/integrator/cholmod_direct.h>
 #include <fracas/integrator/interface.h>
 #include <fracas/material/corotational.h>
 #include <fracas/output/history_writer.h>
@@ -50,6 +52,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -97,13 +100,31 @@ namespace fracas
       prm.declare_entry("Linear solver", "direct", Patterns::Selection("direct|cg|gmres"),
                         "direct: Trilinos Amesos KLU; cg (symmetric tangents, e.g. secant) or "
                         "gmres: Krylov with ML algebraic multigrid.");
-      prm.declare_entry("Direct solver package", "klu", Patterns::Selection("klu|mumps"),
+      prm.declare_entry("Direct solver package", "klu", Patterns::Selection("klu|mumps|cholmod"),
                         "Linear solver = direct: the Amesos package. klu (the default): KLU, "
                         "the matrix gathered on one rank; the factorization is the same on any "
                         "number of ranks. mumps: the multifrontal MUMPS (BLAS-3 fronts, "
                         "distributed over the ranks): the same solution to round-off; on the "
                         "four-point beam (9k and 35k dofs) no faster than KLU "
-                        "(benchmarks/quasi_static_linear_solvers.sh).");
+                        "(benchmarks/quasi_static_linear_solvers.sh). cholmod: SuiteSparse's "
+                        "supernodal sparse Cholesky, the matrix gathered on one rank (so the "
+                        "same factorization on any number of ranks), its ordering analysed once; "
+                        "for symmetric positive definite tangents only (IMPL-EX's secant, the "
+                        "secant Tangent, elastic problems): a tangent that is not symmetric or "
+                        "not positive definite fails the step with a message naming the reason.");
+      prm.declare_entry("Reuse factorization", "false", Patterns::Bool(),
+                        "Linear solver = direct: when the tangent has been assembled again, first "
+                        "solve with GMRES (right preconditioned, to the Linear tolerance) "
+                        "preconditioned by the factorization of an earlier tangent, and factorize "
+                        "the new one only when that takes more than 'Reuse iterations' (or took "
+                        "more than half of them in the last solve). Between the load steps of a "
+                        "damage run only the points near the crack change their stiffness, so the "
+                        "old factors are nearly the inverse and a few triangular solves replace a "
+                        "factorization. The solution is the direct one to the Linear tolerance, "
+                        "not bit for bit (false, the default: a factorization per tangent).");
+      prm.declare_entry("Reuse iterations", "20", Patterns::Integer(1, 500),
+                        "Reuse factorization = true: the GMRES iteration limit with the old "
+                        "factors before the tangent is factorized.");
       prm.declare_entry("Linear tolerance", "1e-10", Patterns::Double(0.),
                         "Krylov solvers: relative residual reduction.");
       prm.declare_entry("Maximum linear iterations", "2000", Patterns::Integer(1),
@@ -175,8 +196,14 @@ namespace fracas
       line_search     = prm.get_integer("Line search steps");
       extrapolate     = prm.get_bool("Extrapolate predictor");
       solver_name     = prm.get("Linear solver");
-      direct_package  = prm.get("Direct solver package") == "mumps" ? "Amesos_Mumps" : "Amesos_Klu";
+      direct_package  = prm.get("Direct solver package") == "mumps" ? "Amesos_Mumps" :
+                        prm.get("Direct solver package") == "cholmod" ? "cholmod" : "Amesos_Klu";
       linear_tol      = prm.get_double("Linear tolerance");
+      reuse_factorization = prm.get_bool("Reuse factorization");
+      reuse_iterations    = prm.get_integer("Reuse iterations");
+      if (reuse_factorization)
+        require(solver_name == "direct", base + "Reuse factorization",
+                "reuses a direct factorization; needs Linear solver = direct");
       max_linear      = prm.get_integer("Maximum linear iterations");
       eroded_stiffness = prm.get_double("Eroded cell stiffness");
       max_attempts    = prm.get_integer("Maximum steps");
@@ -282,6 +309,8 @@ namespace fracas
     bool              extrapolate  = true, verbose = false;
     std::string       solver_name  = "direct";
     std::string       direct_package = "Amesos_Klu";
+    bool              reuse_factorization = false;
+    unsigned int      reuse_iterations    = 20;
   };
 
   namespace
@@ -375,6 +404,24 @@ namespace fracas
     bool                                            factorization_current = false;
     unsigned long                                   factorizations        = 0;
     std::unique_ptr<TrilinosWrappers::SolverDirect> direct;
+    std::unique_ptr<CholmodDirect>                  cholmod;
+    // x = K^-1 b with the last factorization (Amesos or CHOLMOD).
+    const auto factor_solve = [&](VectorType &x, const VectorType &b) {
+      if (cholmod)
+        cholmod->solve(x, b);
+      else
+        direct->solve(x, b);
+    };
+    // Reuse factorization: the old factors as a preconditioner (x = K_old^-1 b).
+    struct OldFactors
+    {
+      const std::function<void(VectorType &, const VectorType &)> &apply;
+      void vmult(VectorType &x, const VectorType &b) const { apply(x, b); }
+    };
+    const std::function<void(VectorType &, const VectorType &)> apply_factors = factor_solve;
+    unsigned long reused_solves = 0, reuse_fallbacks = 0;
+    bool          stop_now = false; // a failure no smaller step can mend (CholmodDirect::Unsuitable)
+    bool          refactor_next = false;
     SolverControl                                   direct_control(1, 0);
     TrilinosWrappers::PreconditionAMG               amg;
     const auto evaluate = [&](const VectorType &x, const double t, const double dt, const bool matrix) {
@@ -416,15 +463,48 @@ namespace fracas
       du = 0.;
       if (solver_name == "direct")
         {
+          // Reuse factorization: GMRES on the new tangent, preconditioned by the old factors.
+          if (!factorization_current && reuse_factorization && (direct || cholmod) && !refactor_next)
+            {
+              const double r_norm = r.l2_norm();
+              if (r_norm == 0.)
+                return 0;
+              SolverControl control(reuse_iterations, linear_tol * r_norm, false, false);
+              SolverGMRES<VectorType> gmres(
+                control, typename SolverGMRES<VectorType>::AdditionalData(reuse_iterations + 2, true));
+              try
+                {
+                  gmres.solve(K, du, r, OldFactors{apply_factors});
+                  P.implicit_constraints.distribute(du);
+                  ++reused_solves;
+                  refactor_next = 2 * control.last_step() > reuse_iterations;
+                  return control.last_step();
+                }
+              catch (const SolverControl::NoConvergence &)
+                {
+                  ++reuse_fallbacks;
+                  du = 0.;
+                }
+            }
           if (!factorization_current)
             {
-              direct = std::make_unique<TrilinosWrappers::SolverDirect>(
-                direct_control, TrilinosWrappers::SolverDirect::AdditionalData(false, direct_package));
-              direct->initialize(K);
+              refactor_next = false;
+              if (direct_package == "cholmod")
+                {
+                  if (!cholmod)
+                    cholmod = std::make_unique<CholmodDirect>();
+                  cholmod->factorize(K);
+                }
+              else
+                {
+                  direct = std::make_unique<TrilinosWrappers::SolverDirect>(
+                    direct_control, TrilinosWrappers::SolverDirect::AdditionalData(false, direct_package));
+                  direct->initialize(K);
+                }
               factorization_current = true;
               ++factorizations;
             }
-          direct->solve(du, r);
+          factor_solve(du, r);
           P.implicit_constraints.distribute(du);
           return 1;
         }
@@ -708,6 +788,12 @@ namespace fracas
           {
             why = "linear solver did not converge";
           }
+        catch (const CholmodDirect::Unsuitable &e)
+          {
+            // No cut-back makes the tangent symmetric positive definite: stop at once.
+            why       = std::string("linear solver: ") + e.what();
+            stop_now  = true;
+          }
         catch (const std::exception &e)
           {
             // Amesos/ML report singular systems as ExcTrilinosError (a deal.II ExceptionBase).
@@ -727,9 +813,11 @@ namespace fracas
             dt *= 0.5;
             if (why.empty())
               why = "another rank failed";
-            pout << "  step at t = " << t_new << " failed (" << why << "); cut back to "
-                 << dt / end_time << std::endl;
-            if (dt < min_step * end_time)
+            pout << "  step at t = " << t_new << " failed (" << why << ")";
+            if (!stop_now)
+              pout << "; cut back to " << dt / end_time;
+            pout << std::endl;
+            if (dt < min_step * end_time || stop_now)
               {
                 // Restore the last converged state's point fields and write it.
                 u_old_g = u_conv;
@@ -738,8 +826,13 @@ namespace fracas
                 set_counters();
                 summary.set("end_time_reached", t);
                 std::ostringstream m;
-                m << "quasi-static newton: the load step from t = " << t
-                  << " cannot be converged with the minimum step " << min_step * end_time
+                m << "quasi-static newton: the load step from t = " << t;
+                if (stop_now)
+                  m << " cannot be solved (the tangent does not suit the linear solver; not retried "
+                       "with a smaller step)";
+                else
+                  m << " cannot be converged with the minimum step " << min_step * end_time;
+                m
                   << " (last reason: " << why << "); the last converged state (t = " << t
                   << ", load factor " << t / end_time << ") is written";
                 throw NumericalFailure(m.str(), n_steps, t);
@@ -836,7 +929,18 @@ namespace fracas
     set_counters();
     summary.set("linear_solver", solver_name);
     if (solver_name == "direct")
-      summary.set("direct_solver_package", direct_package);
+      {
+        summary.set("direct_solver_package", direct_package);
+        if (cholmod)
+          summary.set("cholmod_factor_nonzeros", cholmod->factor_nonzeros());
+      }
+    if (reuse_factorization)
+      {
+        // linear_reused_solves: GMRES solves with an earlier tangent's factors;
+        // linear_reuse_fallbacks: those that did not converge (the tangent was then factorized).
+        summary.set("linear_reused_solves", reused_solves);
+        summary.set("linear_reuse_fallbacks", reuse_fallbacks);
+      }
     summary.set("newton_iterations_per_step", n_steps > 0 ? double(newton_total) / n_steps : 0.);
     summary.set("linear_iterations_per_solve", solves > 0 ? double(linear_total) / solves : 0.);
     summary.set("max_newton_iterations_in_a_step", max_iters_step);

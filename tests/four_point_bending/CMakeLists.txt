@@ -27,3 +27,8 @@ fracas_add_script_test(regression_four_point_bending_error_control ${CMAKE_CURRE
 # Geometric imperfection (Scene/Four point bending/Imperfection depth fraction, session 12): the
 # crack localizes at the bump on the coarse rescaled beam, away from it without; refusals.
 fracas_add_script_test(regression_four_point_bending_imperfection ${CMAKE_CURRENT_SOURCE_DIR}/imperfection.py "regression;fast")
+# Reuse factorization (Quasi-static newton/Reuse factorization, session 22): GMRES preconditioned
+# by an earlier tangent's factors gives the direct answers with a fraction of the factorizations;
+# 2 ranks = 1 rank; refused without the direct solver. Direct solver package = cholmod gives KLU's
+# answers (also with the reuse on 2 ranks) and stops at once on a nonsymmetric tangent.
+fracas_add_script_test(regression_four_point_bending_reuse_factorization ${CMAKE_CURRENT_SOURCE_DIR}/reuse_factorization.py "regression;fast")
