@@ -10,7 +10,7 @@
 #   bash scripts/four_point_bending_session22.sh [fracas command]   (OUT=output/fpb22; ONLY="x8_xfine si02_medium
 #     si02_fine" runs some; TABLES_ONLY=1 rebuilds the table). The extra fine run of the table ran on two ranks:
 #     ONLY=x8_xfine bash scripts/four_point_bending_session22.sh scripts/fracas-np2
-# Writes results/four_point_bending_min_step_1e-8.{csv,png}.
+# Writes results/four_point_bending_min_step_1e-8.{csv,png} and _paths.csv (against session 17's probe).
 set -e
 cd "$(dirname "$0")/.."
 FRACAS=${1:-build/fracas}
@@ -37,3 +37,4 @@ T="bash scripts/four_point_bending_session22.sh, build of $(git rev-parse --shor
   --overlay --title "$T" --label "staggered_nonlocal_opening_error_0.02_imperfection=nonlocal, Minimum step 1e-7" \
   --label "staggered_nonlocal_opening_error_0.02_imperfection_min_step_1e-8=nonlocal, Minimum step 1e-8" \
   --group medium,fine,extra_fine "${runs[@]}"
+/usr/bin/python3 scripts/four_point_bending_session22_paths.py $OUT results/four_point_bending_min_step_1e-8_paths.csv
