@@ -126,7 +126,8 @@ namespace fracas
                         "Reuse factorization = true: the GMRES iteration limit with the old "
                         "factors before the tangent is factorized.");
       prm.declare_entry("Linear tolerance", "1e-10", Patterns::Double(0.),
-                        "Krylov solvers: relative residual reduction.");
+                        "Krylov solvers, and the GMRES of Reuse factorization: relative "
+                        "residual reduction.");
       prm.declare_entry("Maximum linear iterations", "2000", Patterns::Integer(1),
                         "Krylov solvers: iteration limit (a failure cuts the step back).");
       prm.declare_entry("Eroded cell stiffness", "1e-6", Patterns::Double(0., 1.),
