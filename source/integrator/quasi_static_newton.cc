@@ -35,9 +35,6 @@
 #include <deal.II/base/utilities.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/lac/solver_control.h>
-#include <deal.II/lac/solver_gmres.h>
-#include <deal.II/lac/trilinos_precondition.h>
-#include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 
 #include <fracas/core/input_error.h>
@@ -45,6 +42,7 @@
 #include <fracas/fe/staggered_nonlocal.h>
 #include <fracas/integrator/cholmod_direct.h>
 #include <fracas/integrator/interface.h>
+#include <fracas/integrator/quasi_static_linear_solver.h>
 #include <fracas/material/corotational.h>
 #include <fracas/output/history_writer.h>
 
@@ -52,7 +50,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <functional>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -97,39 +94,7 @@ namespace fracas
       prm.declare_entry("Extrapolate predictor", "true", Patterns::Bool(),
                         "Start each step from the linear extrapolation of the last two converged "
                         "displacements (else from the last one).");
-      prm.declare_entry("Linear solver", "direct", Patterns::Selection("direct|cg|gmres"),
-                        "direct: Trilinos Amesos KLU; cg (symmetric tangents, e.g. secant) or "
-                        "gmres: Krylov with ML algebraic multigrid.");
-      prm.declare_entry("Direct solver package", "klu", Patterns::Selection("klu|mumps|cholmod"),
-                        "Linear solver = direct: the Amesos package. klu (the default): KLU, "
-                        "the matrix gathered on one rank; the factorization is the same on any "
-                        "number of ranks. mumps: the multifrontal MUMPS (BLAS-3 fronts, "
-                        "distributed over the ranks): the same solution to round-off; on the "
-                        "four-point beam (9k and 35k dofs) no faster than KLU "
-                        "(benchmarks/quasi_static_linear_solvers.sh). cholmod: SuiteSparse's "
-                        "supernodal sparse Cholesky, the matrix gathered on one rank (so the "
-                        "same factorization on any number of ranks), its ordering analysed once; "
-                        "for symmetric positive definite tangents only (IMPL-EX's secant, the "
-                        "secant Tangent, elastic problems): a tangent that is not symmetric or "
-                        "not positive definite fails the step with a message naming the reason.");
-      prm.declare_entry("Reuse factorization", "false", Patterns::Bool(),
-                        "Linear solver = direct: when the tangent has been assembled again, first "
-                        "solve with GMRES (right preconditioned, to the Linear tolerance) "
-                        "preconditioned by the factorization of an earlier tangent, and factorize "
-                        "the new one only when that takes more than 'Reuse iterations' (or took "
-                        "more than half of them in the last solve). Between the load steps of a "
-                        "damage run only the points near the crack change their stiffness, so the "
-                        "old factors are nearly the inverse and a few triangular solves replace a "
-                        "factorization. The solution is the direct one to the Linear tolerance, "
-                        "not bit for bit (false, the default: a factorization per tangent).");
-      prm.declare_entry("Reuse iterations", "20", Patterns::Integer(1, 500),
-                        "Reuse factorization = true: the GMRES iteration limit with the old "
-                        "factors before the tangent is factorized.");
-      prm.declare_entry("Linear tolerance", "1e-10", Patterns::Double(0.),
-                        "Krylov solvers, and the GMRES of Reuse factorization: relative "
-                        "residual reduction.");
-      prm.declare_entry("Maximum linear iterations", "2000", Patterns::Integer(1),
-                        "Krylov solvers: iteration limit (a failure cuts the step back).");
+      QuasiStaticLinearSolver::Parameters::declare(prm);
       prm.declare_entry("Eroded cell stiffness", "1e-6", Patterns::Double(0., 1.),
                         "Eroded cells add this fraction of their undamaged stiffness to the "
                         "tangent only (no force), so that the system stays regular.");
@@ -196,16 +161,7 @@ namespace fracas
       atol            = prm.get_double("Absolute tolerance");
       line_search     = prm.get_integer("Line search steps");
       extrapolate     = prm.get_bool("Extrapolate predictor");
-      solver_name     = prm.get("Linear solver");
-      direct_package  = prm.get("Direct solver package") == "mumps" ? "Amesos_Mumps" :
-                        prm.get("Direct solver package") == "cholmod" ? "cholmod" : "Amesos_Klu";
-      linear_tol      = prm.get_double("Linear tolerance");
-      reuse_factorization = prm.get_bool("Reuse factorization");
-      reuse_iterations    = prm.get_integer("Reuse iterations");
-      if (reuse_factorization)
-        require(solver_name == "direct", base + "Reuse factorization",
-                "reuses a direct factorization; needs Linear solver = direct");
-      max_linear      = prm.get_integer("Maximum linear iterations");
+      linear_prm.parse(prm, base);
       eroded_stiffness = prm.get_double("Eroded cell stiffness");
       max_attempts    = prm.get_integer("Maximum steps");
       verbose         = prm.get_bool("Verbose");
@@ -295,7 +251,7 @@ namespace fracas
   private:
     const std::string base = "Time integrator/Quasi-static newton/";
     double            end_time = 1, initial_step = 0.02, max_step = 0.05, min_step = 1e-5,
-                      rtol = 1e-6, atol = 1e-10, linear_tol = 1e-10, eroded_stiffness = 1e-6;
+                      rtol = 1e-6, atol = 1e-10, eroded_stiffness = 1e-6;
     double            implex_tol = 0.; // 0: no IMPL-EX error control
     unsigned int      nonlocal_iterations = 0; // 0: the seed's staggered operator
     double            nonlocal_tol        = 1e-4;
@@ -305,13 +261,10 @@ namespace fracas
     double            opening_end  = 0.;
     std::vector<std::size_t> opening_index; // probe_values() entries of u_c(a), u_c(b)
     std::vector<std::pair<int, int>> implex_index; // (implicit, extrapolated) damage per direction
-    unsigned int      max_iterations = 25, growth_iters = 6, line_search = 6, max_linear = 2000;
+    unsigned int      max_iterations = 25, growth_iters = 6, line_search = 6;
     long              max_attempts = 100000;
     bool              extrapolate  = true, verbose = false;
-    std::string       solver_name  = "direct";
-    std::string       direct_package = "Amesos_Klu";
-    bool              reuse_factorization = false;
-    unsigned int      reuse_iterations    = 20;
+    QuasiStaticLinearSolver::Parameters linear_prm; // Linear solver, Direct solver package, ...
   };
 
   namespace
@@ -398,37 +351,14 @@ namespace fracas
       reference = std::max(std::sqrt(rc), f_ext.l2_norm());
       return r.l2_norm();
     };
-    // The factorization (direct) or the AMG hierarchy (Krylov) of K, kept until K is assembled
-    // again: opening control solves twice with the same K in a step (three times where the
-    // interpolated state needs a Newton correction), so only the first solve factorizes. The
-    // solution is the same bit for bit as with a fresh factorization.
-    bool                                            factorization_current = false;
-    unsigned long                                   factorizations        = 0;
-    std::unique_ptr<TrilinosWrappers::SolverDirect> direct;
-    std::unique_ptr<CholmodDirect>                  cholmod;
-    // x = K^-1 b with the last factorization (Amesos or CHOLMOD).
-    const auto factor_solve = [&](VectorType &x, const VectorType &b) {
-      if (cholmod)
-        cholmod->solve(x, b);
-      else
-        direct->solve(x, b);
-    };
-    // Reuse factorization: the old factors as a preconditioner (x = K_old^-1 b).
-    struct OldFactors
-    {
-      const std::function<void(VectorType &, const VectorType &)> &apply;
-      void vmult(VectorType &x, const VectorType &b) const { apply(x, b); }
-    };
-    const std::function<void(VectorType &, const VectorType &)> apply_factors = factor_solve;
-    unsigned long reused_solves = 0, reuse_fallbacks = 0;
-    bool          stop_now = false; // a failure no smaller step can mend (CholmodDirect::Unsuitable)
-    bool          refactor_next = false;
-    SolverControl                                   direct_control(1, 0);
-    TrilinosWrappers::PreconditionAMG               amg;
+    // The factorization (direct) or the AMG hierarchy (Krylov) of K is kept until K is assembled
+    // again (QuasiStaticLinearSolver::matrix_changed).
+    QuasiStaticLinearSolver linear(linear_prm, constant_modes);
+    bool stop_now = false; // a failure no smaller step can mend (CholmodDirect::Unsuitable)
     const auto evaluate = [&](const VectorType &x, const double t, const double dt, const bool matrix) {
       TimerOutput::Scope s(timer, matrix ? "assemble tangent" : "residual");
       if (matrix)
-        factorization_current = false;
+        linear.matrix_changed();
       u_g = x;
       return P.assemble_implicit(u_g, u_old_g, f_int, matrix ? &K : nullptr, t, dt, eroded_stiffness);
     };
@@ -461,84 +391,7 @@ namespace fracas
     double        max_implex_error  = 0.;
     const auto    solve = [&]() -> unsigned int {
       TimerOutput::Scope s(timer, "linear solve");
-      du = 0.;
-      if (solver_name == "direct")
-        {
-          // Reuse factorization: GMRES on the new tangent, preconditioned by the old factors.
-          if (!factorization_current && reuse_factorization && (direct || cholmod) && !refactor_next)
-            {
-              const double r_norm = r.l2_norm();
-              if (r_norm == 0.)
-                return 0;
-              SolverControl control(reuse_iterations, linear_tol * r_norm, false, false);
-              SolverGMRES<VectorType> gmres(
-                control, typename SolverGMRES<VectorType>::AdditionalData(reuse_iterations + 2, true));
-              try
-                {
-                  gmres.solve(K, du, r, OldFactors{apply_factors});
-                  P.implicit_constraints.distribute(du);
-                  ++reused_solves;
-                  refactor_next = 2 * control.last_step() > reuse_iterations;
-                  return control.last_step();
-                }
-              catch (const SolverControl::NoConvergence &)
-                {
-                  ++reuse_fallbacks;
-                  du = 0.;
-                }
-            }
-          if (!factorization_current)
-            {
-              refactor_next = false;
-              if (direct_package == "cholmod")
-                {
-                  if (!cholmod)
-                    cholmod = std::make_unique<CholmodDirect>();
-                  cholmod->factorize(K);
-                }
-              else
-                {
-                  direct = std::make_unique<TrilinosWrappers::SolverDirect>(
-                    direct_control, TrilinosWrappers::SolverDirect::AdditionalData(false, direct_package));
-                  direct->initialize(K);
-                }
-              factorization_current = true;
-              ++factorizations;
-            }
-          factor_solve(du, r);
-          P.implicit_constraints.distribute(du);
-          return 1;
-        }
-      // A zero right-hand side (opening control's first solve from a state at rest) has the
-      // solution du = 0; AztecOO would report it as a breakdown.
-      const double r_norm = r.l2_norm();
-      if (r_norm == 0.)
-        return 0;
-      if (!factorization_current)
-        {
-          TrilinosWrappers::PreconditionAMG::AdditionalData data;
-          data.elliptic              = true;
-          data.higher_order_elements = false;
-          data.smoother_sweeps       = 2;
-          data.aggregation_threshold = 0.02;
-          data.constant_modes        = constant_modes;
-          amg.initialize(K, data);
-          factorization_current = true;
-          ++factorizations;
-        }
-      SolverControl control(max_linear, linear_tol * r_norm);
-      if (solver_name == "cg")
-        {
-          TrilinosWrappers::SolverCG cg(control);
-          cg.solve(K, du, r, amg);
-        }
-      else
-        {
-          TrilinosWrappers::SolverGMRES gmres(control);
-          gmres.solve(K, du, r, amg);
-        }
-      P.implicit_constraints.distribute(du);
-      return control.last_step();
+      return linear.solve(K, du, r, P.implicit_constraints);
     };
     // The run's counters in summary.json, also where it stops with exit 3.
     const auto set_counters = [&]() {
@@ -547,7 +400,7 @@ namespace fracas
       summary.set("newton_iterations", newton_total);
       summary.set("linear_iterations", linear_total);
       summary.set("linear_solves", solves);
-      summary.set("linear_factorizations", factorizations);
+      summary.set("linear_factorizations", linear.factorizations());
       summary.set("cutbacks", cutbacks_total);
     };
 
@@ -928,20 +781,7 @@ namespace fracas
     // linear_factorizations: direct, numeric factorizations; Krylov, AMG set-ups. Fewer than
     // linear_solves where solves share a matrix (opening control: two per step).
     set_counters();
-    summary.set("linear_solver", solver_name);
-    if (solver_name == "direct")
-      {
-        summary.set("direct_solver_package", direct_package);
-        if (cholmod)
-          summary.set("cholmod_factor_nonzeros", cholmod->factor_nonzeros());
-      }
-    if (reuse_factorization)
-      {
-        // linear_reused_solves: GMRES solves with an earlier tangent's factors;
-        // linear_reuse_fallbacks: those that did not converge (the tangent was then factorized).
-        summary.set("linear_reused_solves", reused_solves);
-        summary.set("linear_reuse_fallbacks", reuse_fallbacks);
-      }
+    linear.write_summary(summary);
     summary.set("newton_iterations_per_step", n_steps > 0 ? double(newton_total) / n_steps : 0.);
     summary.set("linear_iterations_per_solve", solves > 0 ? double(linear_total) / solves : 0.);
     summary.set("max_newton_iterations_in_a_step", max_iters_step);
