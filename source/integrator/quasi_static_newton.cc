@@ -26,10 +26,11 @@
 // again. Below the Minimum step the run stops with NumericalFailure (exit 3) after writing the
 // last converged state (history row and VTU frame).
 //
-// Linear solvers (Trilinos): direct (Amesos KLU, or MUMPS) or CG / GMRES preconditioned with ML
-// algebraic multigrid (elasticity near-null space from the constant modes); iterations per solve
-// are counted in history.csv and summary.json. A factorization (or AMG hierarchy) serves every
-// solve until the matrix is assembled again.
+// Linear solvers (QuasiStaticLinearSolver): direct (Amesos KLU or MUMPS, or CHOLMOD), optionally
+// reusing old factors as a GMRES preconditioner, or CG / GMRES preconditioned with ML algebraic
+// multigrid (elasticity near-null space from the constant modes); iterations per solve are counted
+// in history.csv and summary.json. A factorization (or AMG hierarchy) serves every solve until the
+// matrix is assembled again.
 #include <deal.II/base/conditional_ostream.h>
 #include <deal.II/base/timer.h>
 #include <deal.II/base/utilities.h>
