@@ -53,8 +53,17 @@ namespace fracas::femdem
     prm.declare_entry("Output interval", "10", Integer(1), "Steps between rows of shear.csv.");
     prm.declare_entry("Cell statistics interval", "100", Integer(1),
                       "Steps between the per-cell samples of cells.csv (porosity, coordination, grain rotations).");
-    prm.declare_entry("Coarse damping ratio", "0", Double(0, 1), "xi^c of eqs. 2.65-2.66 (reported only: no damping "
-                      "is applied).");
+    prm.declare_entry("Coarse damping ratio", "0", Double(0, 1), "xi^c of eqs. 2.65-2.66 (reported only; the damping "
+                      "applied is Mass damping).");
+    prm.declare_entry("Mass damping", "0", Double(0), "c (1/s) of a mass-proportional damping force -c M (v - v_ref) on "
+                      "the free nodes and on the platen (seed §2.3.4: damping on the coarse problem for a static "
+                      "equilibrium). 0: undamped; c dt must be below 1.");
+    prm.declare_entry("Damping reference", "rest", dealii::Patterns::Selection("rest|affine"),
+                      "v_ref of Mass damping on the free nodes. rest: 0 (the damping also resists the homogeneous "
+                      "shear, a viscous stress of about rho c v H / 2). affine: the homogeneous simple shear, the "
+                      "top's shear velocity and the platen's vertical velocity times y / H, so that only the motion "
+                      "away from it (the ringing of the layer) is damped. The platen itself is damped against rest "
+                      "in both cases (its mean motion, the dilation, is slow).");
     AdaptiveSwitch::declare_parameters(prm);
   }
 
@@ -77,12 +86,15 @@ namespace fracas::femdem
     output_interval  = prm.get_integer("Output interval");
     stats_interval   = prm.get_integer("Cell statistics interval");
     coarse_damping   = prm.get_double("Coarse damping ratio");
+    mass_damping     = prm.get_double("Mass damping");
+    damp_affine      = prm.get("Damping reference") == "affine";
     adaptive.parse_parameters(prm);
     require(width > 0 && height > 0 && thickness > 0, where + "Width", "the block needs positive dimensions");
     require(loading_time > 0, where + "Loading time", "must be positive");
     require(ramp_time < loading_time, where + "Ramp time", "must be shorter than the Loading time");
     require(time_step > 0 && time_step <= loading_time, where + "Time step", "must be in (0, Loading time]");
     require(mass_scaling > 0, where + "Mass scaling", "must be positive");
+    require(mass_damping * time_step < 1., where + "Mass damping", "c dt must be below 1");
     require(imperfect_row <= ny, where + "Imperfect row",
             "row " + std::to_string(imperfect_row) + " does not exist (Elements over height = " + std::to_string(ny) + ")");
     require(imperfect_column <= nx, where + "Imperfect column",
@@ -365,6 +377,8 @@ namespace fracas::femdem
     std::string    stop_reason;
     unsigned long  stop_step = n_steps;
     std::vector<double> U_prev = U;
+    // the damped update v' = ((1 - c dt / 2) v + dt F / M + c dt v_ref) / (1 + c dt / 2) (c = 0: undamped)
+    const double damp_lo = 1. - 0.5 * mass_damping * dt, damp_hi = 1. + 0.5 * mass_damping * dt;
     for (unsigned long n = 0; n <= n_steps; ++n)
       {
         const double t      = n * dt;
@@ -407,6 +421,8 @@ namespace fracas::femdem
           break;
 
         U_prev = U;
+        // the affine reference from this step's velocities of the top (before the update)
+        const double vref_x = damp_affine ? V[top_x] : 0., vref_y = damp_affine ? V[top_y] : 0.;
         for (unsigned g = 0; g < ng; ++g)
           {
             const unsigned row = row_of(g), c = comp_of(g);
@@ -417,11 +433,14 @@ namespace fracas::femdem
             else if (row == ny && c == 1)
               continue; // the platen, below
             else
-              V[g] += dt * F[g] / M[g];
+              {
+                const double v_ref = c == 0 ? vref_x * row / ny : c == 1 ? vref_y * row / ny : 0.;
+                V[g] = (damp_lo * V[g] + dt * F[g] / M[g] + mass_damping * dt * v_ref) / damp_hi;
+              }
             U[g] += dt * V[g];
           }
-        // the top platen: one vertical dof for all top nodes, loaded by -p0 W T
-        const double v_top = V[top_y] + dt * F_top_y / M_top, u_top = U[top_y] + dt * v_top;
+        // the top platen: one vertical dof for all top nodes, loaded by -p0 W T (damped against rest)
+        const double v_top = (damp_lo * V[top_y] + dt * F_top_y / M_top) / damp_hi, u_top = U[top_y] + dt * v_top;
         for (unsigned g = 0; g < ng; ++g)
           if (row_of(g) == ny && comp_of(g) == 1)
             V[g] = v_top, U[g] = u_top;
@@ -495,7 +514,8 @@ namespace fracas::femdem
     Json &m = s.object("metrics");
     m.set("steps", n_steps).set("time_step", dt).set("loading_time", t_end).set("ramp_time", ramp_time);
     m.set("final_shear_strain", U[top_x] / height).set("top_velocity", v0);
-    m.set("vertical_stress", p0).set("mass_scaling", mass_scaling);
+    m.set("vertical_stress", p0).set("mass_scaling", mass_scaling).set("mass_damping", mass_damping);
+    m.set("damping_reference", damp_affine ? "affine" : "rest");
     m.set("coarse_critical_time_step_eq_2_65", P.critical_time_step());
     m.set("coarse_critical_time_step_mass_scaled", P.critical_time_step() * std::sqrt(mass_scaling));
     m.set("coarse_density_mass_scaled", rho).set("coarse_wave_speed_unscaled", P.wave_speed);

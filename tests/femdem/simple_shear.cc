@@ -9,6 +9,7 @@
 // (3) a row outside the mesh is refused naming the parameter;
 // (4) adaptive fidelity: the switching rule alone (its measures, the neighbour rule that does not cascade), and a
 //     block whose points start on `dem elastic` and switch to their DEM cells once strained past the threshold.
+// (5) Mass damping referred to the homogeneous shear does not resist it (referred to rest it does); c dt >= 1 is refused.
 #define BOOST_TEST_MODULE femdem_simple_shear
 #include <boost/test/unit_test.hpp>
 
@@ -121,13 +122,13 @@ end
         BOOST_TEST(c.at("u_z")[at(i, ny, 0)] == 0.);
       }
   }
-} // namespace
 
-BOOST_AUTO_TEST_CASE(elastic_block_shears_homogeneously_with_equal_and_opposite_reactions)
-{
+
   // G = 10 MPa / 2.5 = 4 MPa, rho = 1650: c_s = 49.2 m/s, the layer's shear period 4 H / c_s = 1.63 ms;
   // loaded over 20 periods (velocity ramp over 10) to gamma = 1e-3: tau = G gamma = 4 kPa.
-  const std::string text = block + R"(
+  std::string elastic_block(const std::string &scene_extra = "")
+  {
+    return block + R"(
     set Vertical stress = 0
     set Final shear strain = 1e-3
     set Loading time = 0.0326
@@ -136,7 +137,7 @@ BOOST_AUTO_TEST_CASE(elastic_block_shears_homogeneously_with_equal_and_opposite_
     set Imperfect row = 0
     set Output interval = 10
     set Cell statistics interval = 100
-)" + fe + R"(
+)" + scene_extra + fe + R"(
 subsection Material model
   set Model name = linear elastic
   subsection Linear elastic
@@ -146,6 +147,12 @@ subsection Material model
   end
 end
 )";
+  }
+} // namespace
+
+BOOST_AUTO_TEST_CASE(elastic_block_shears_homogeneously_with_equal_and_opposite_reactions)
+{
+  const std::string text = elastic_block();
   Json summary;
   run(text, "femdem_simple_shear_elastic", summary);
   check_nodes("femdem_simple_shear_elastic", 1e-3 * 0.02, 3, 2);
@@ -377,4 +384,42 @@ end
       BOOST_TEST(std::isfinite(w.at("tau_before")[k]));
       BOOST_TEST(std::isfinite(w.at("tau_after")[k]));
     }
+}
+
+BOOST_AUTO_TEST_CASE(affine_damping_leaves_the_homogeneous_shear_alone)
+{
+  // The elastic block with a strong mass damping (c dt = 0.5). Referred to rest, the damping resists the loading's
+  // own motion: the bottom carries less shear than the top driver, by rho c v H / 4 on this block's one free row of
+  // nodes (67 Pa at the end, 1.7 % of tau). Referred to the homogeneous simple shear, it does not: top and bottom carry G gamma within 0.5 %, closer
+  // than undamped (whose layer still rings: 3 % is the undamped test's bound), and the middle nodes move by gamma y.
+  auto text = [](const std::string &reference) {
+    return elastic_block("    set Mass damping = 1e4\n    set Damping reference = " + reference + "\n");
+  };
+  const double tau = 4e6 * 1e-3;
+  Json         s_rest, s_affine, s_bad;
+  run(text("rest"), "femdem_simple_shear_damp_rest", s_rest);
+  run(text("affine"), "femdem_simple_shear_damp_affine", s_affine);
+  const auto r = read_csv("femdem_simple_shear_damp_rest/shear.csv");
+  const auto a = read_csv("femdem_simple_shear_damp_affine/shear.csv");
+  BOOST_TEST_MESSAGE("rest: top " << r.at("tau_top").back() << " bottom " << r.at("tau_bottom").back()
+                                  << "; affine: top " << a.at("tau_top").back() << " bottom " << a.at("tau_bottom").back()
+                                  << "; tau " << tau);
+  BOOST_TEST(r.at("tau_top").back() - r.at("tau_bottom").back() > 0.01 * tau);
+  BOOST_TEST(a.at("tau_top").back() == tau, boost::test_tools::tolerance(0.005));
+  BOOST_TEST(a.at("tau_bottom").back() == tau, boost::test_tools::tolerance(0.005));
+  BOOST_TEST(a.at("tau_points").back() == tau, boost::test_tools::tolerance(0.005));
+  const auto n = read_csv("femdem_simple_shear_damp_affine/nodes.csv");
+  BOOST_TEST(n.at("u_x")[4 + 1] == 0.5 * 1e-3 * 0.02, boost::test_tools::tolerance(0.005));
+  BOOST_TEST(metric(s_affine, "mass_damping") == 1e4);
+  // c dt >= 1 is refused by name
+  bool refused = false;
+  try
+    {
+      run(elastic_block("    set Mass damping = 2e4\n"), "femdem_simple_shear_damp_bad", s_bad);
+    }
+  catch (const InputError &e)
+    {
+      refused = std::string(e.what()).find("Mass damping") != std::string::npos;
+    }
+  BOOST_TEST(refused);
 }

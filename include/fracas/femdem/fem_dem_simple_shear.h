@@ -71,7 +71,8 @@ namespace fracas::femdem
     mutable double                           prep_seconds = 0.;
     double       width = 0.0506, height = 0.118, thickness = 0.0127, p0 = 416e3;
     double       final_strain = 0.12, loading_time = 1., ramp_time = 0.1, time_step = 1e-3, mass_scaling = 1.;
-    double       coarse_damping = 0.;
+    double       coarse_damping = 0., mass_damping = 0.;
+    bool         damp_affine    = false;
     unsigned int nx = 5, ny = 12, imperfect_row = 9, imperfect_column = 3, imperfect_slot = 2;
     unsigned int output_interval = 10, stats_interval = 100;
     AdaptiveSwitch adaptive;
