@@ -23,24 +23,13 @@ import csv
 import json
 import os
 
+import sys
+
 import numpy as np
 
-B = 0.015  # thickness (m)
-SIZE_MM = {"coarse": 2.5, "medium": 1.25, "fine": 0.625, "extra_fine": 0.3125}
-
-
-def mesh_size(mesh):
-    """Element size (mm) of a named mesh, or of 'h<size in mm>' (Mesh = custom, e.g. h0.8333)."""
-    return SIZE_MM[mesh] if mesh in SIZE_MM else float(mesh[1:])
-
-
-def series(out, end_disp):
-    with open(os.path.join(out, "history.csv")) as f:
-        h = list(csv.DictReader(f))
-    d = np.array([float(r["load_factor"]) * end_disp * 1e3 for r in h])
-    P = np.array([-float(r["reaction_load_y"]) * B for r in h])
-    D = np.array([float(r["dissipated"]) * B for r in h])
-    return d, P, D
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from four_point_bending_runs_table import B  # noqa: E402  (thickness, m)
+from four_point_bending_step_convergence import mesh_size, series  # noqa: E402
 
 
 def at(d, y, x):
