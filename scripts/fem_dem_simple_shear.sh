@@ -9,15 +9,20 @@
 # the result names. Session 13's set, 25 grains removed: REMOVED=25 TAG=_removed25 VARIANTS=1.
 # NONLOCAL=1 also runs the one-element imperfection at the prm's rate with the cells driven by the nonlocal
 # strain increment (eq. 2.58; R = 12 mm, the smallest that reaches the neighbouring points, Gaussian l = R/2).
-# Extra arguments go to the driver (e.g. --set "Scene/Fem dem simple shear/Loading time=0.2").
+# Extra arguments go to the driver (e.g. --set "Scene/Fem dem simple shear/Loading time=0.2") and into the figures'
+# titles. Session 23's damped runs: SKIP_PACKING=1 TAG=_damped100 (and _damped30) with
+#   --set "Scene/Fem dem simple shear/Mass damping=100" --set "Scene/Fem dem simple shear/Damping reference=affine"
+# (NO_RUN=1 with the same arguments re-plots them).
 set -euo pipefail
 B=${BUILD:-build}
 FD=$B/source/femdem/fracas-femdem
 TAG=${TAG:-}
 OUT=${OUT:-out-fem-dem/simple_shear/run$TAG}
 RES=${RES:-results}
+EXTRA=""; for a in "$@"; do [ "$a" = --set ] || EXTRA="$EXTRA --set '${a#Scene/Fem dem simple shear/}'"; done
 if [ -n "${REMOVED:-}" ]; then set -- --set "Material model/Rve-driven/RVE 2/DEM/Grains removed=$REMOVED" "$@"; fi
-export FIG_TITLE="${FIG_TITLE:-${REMOVED:+REMOVED=$REMOVED }${TAG:+TAG=$TAG }scripts/fem_dem_simple_shear.sh, build of $(git rev-parse --short HEAD)}"
+# the figures' title: the command (extra --set arguments with the scene's section left out) and the build
+export FIG_TITLE="${FIG_TITLE:-${REMOVED:+REMOVED=$REMOVED }${TAG:+TAG=$TAG }scripts/fem_dem_simple_shear.sh$EXTRA, build of $(git rev-parse --short HEAD)}"
 export OMP_WAIT_POLICY=passive OMP_NUM_THREADS=1
 mkdir -p out-fem-dem/simple_shear/packing $OUT $RES
 if [ -z "${SKIP_PACKING:-}" ] || [ ! -f out-fem-dem/simple_shear/packing.state ]; then

@@ -179,6 +179,12 @@ for lo, hi in [(0.005, 0.03), (0.03, 0.06), (0.06, 1.0)]:
         "sigma_v_mean_kPa": float(sv.mean() / 1e3), "sigma_v_std_kPa": float(sv.std() / 1e3),
         "mean_stress_mean_kPa": float(s["mean_stress"][sel].mean() / 1e3),
         "kinetic_over_work_max": float(np.nanmax(s["kinetic_over_work"][sel]))}
+    # the points' own mean stresses (the material), against the reactions above: with Mass damping the difference is
+    # the damping's drag on the nodes between the band and the bottom
+    if "tau_points" in s:
+        win["%g-%g" % (lo, min(hi, gam_end))].update({
+            "tau_points_mean_kPa": float(s["tau_points"][sel].mean() / 1e3),
+            "sigma_yy_points_mean_kPa": float(-s["sigma_yy_points"][sel].mean() / 1e3)})
 num["windows"] = win
 json.dump(num, open(os.path.join(res, pre + "_numbers.json"), "w"), indent=1)
 print(json.dumps(num, indent=1))
