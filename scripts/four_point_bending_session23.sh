@@ -12,7 +12,7 @@
 #     (Direct solver package = cholmod, Reuse factorization, Linear tolerance 1e-12) and ran on two ranks:
 #     ONLY=nl_extra_fine bash scripts/four_point_bending_session23.sh scripts/fracas-np2
 # Runs: nl_{coarse,medium,h0p8333,fine,h0p5,extra_fine} (staggered nonlocal; h0p8333 and h0p5 are session 15's custom
-# meshes of 0.8333 and 0.5 mm), rs_{coarse,medium,fine} (rescaling), no_{coarse,medium,fine} (no regularization).
+# meshes of 0.8333 and 0.5 mm), rs_{coarse,medium,h0p8333,fine,h0p5} (rescaling), no_{coarse,medium,fine} (no regularization).
 # Writes results/four_point_bending_tail.{csv,md,png}.
 set -e
 cd "$(dirname "$0")/.."
@@ -36,7 +36,7 @@ CAP=(--set "${M}Averaged softening strain cap=failure strain")
 # custom meshes (Mesh = custom): the run name's h0p8333 / h0p5 is the element size in mm
 H="Scene/Four point bending/Element size"
 declare -A SIZE=([h0p8333]=8.333333333e-4 [h0p5]=5e-4)
-ALL="rs_coarse rs_medium rs_fine nl_coarse nl_medium nl_h0p8333 nl_fine nl_h0p5 nl_extra_fine no_coarse no_medium no_fine
+ALL="rs_coarse rs_medium rs_h0p8333 rs_fine rs_h0p5 nl_coarse nl_medium nl_h0p8333 nl_fine nl_h0p5 nl_extra_fine no_coarse no_medium no_fine
      nlc_medium nlc_fine"
 mesh_of() { local m=${1#*_}; [ -n "${SIZE[$m]}" ] && echo custom || echo $m; }
 if [ -z "$TABLES_ONLY" ]; then
@@ -64,5 +64,5 @@ T="bash scripts/four_point_bending_session23.sh, build of $(git rev-parse --shor
   --png results/four_point_bending_tail.png --title "$T" "${runs[@]}" \
   --group "staggered_nonlocal=medium,fine,extra_fine" --group "staggered_nonlocal=medium,h0.8333,fine" \
   --group "staggered_nonlocal=h0.8333,fine,h0.5" --group "staggered_nonlocal=coarse,medium,fine" \
-  --group "rescaling=coarse,medium,fine" --group "none=coarse,medium,fine" \
+  --group "rescaling=coarse,medium,fine" --group "rescaling=medium,h0.8333,fine" --group "rescaling=h0.8333,fine,h0.5" --group "none=coarse,medium,fine" \
   --group "staggered_nonlocal_cap=medium,fine"
