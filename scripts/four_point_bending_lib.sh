@@ -43,3 +43,16 @@ require_runs() {
     [ -f "${r#*:}/summary.json" ] || { echo "missing run ${r#*:} (see the header)"; exit 1; }
   done
 }
+# Sessions 23 and 24: session 15's settings run to a plate displacement of $1 mm (opening + error control 0.02, the
+# bump), with Opening end and Minimum step scaled by $1 / 0.5 so that the opening steps are those of the 0.5 mm runs.
+# Sets the array TAIL of arguments; FAST is the extra fine mesh's direct solver (CHOLMOD with the reuse).
+tail_to_mm() {
+  local end=$1 k
+  k=$(/usr/bin/python3 -c "print('%.10g' % ($end / 0.5))")
+  TAIL=(--end-displacement "$(/usr/bin/python3 -c "print($end * 1e-3)")"
+        --set "${Q}Control=opening" --set "${Q}Opening probes=opening_left, opening_right"
+        --set "${Q}Opening end=$(/usr/bin/python3 -c "print('%.10g' % (1e-3 * $k))")"
+        --set "${Q}Minimum step=$(/usr/bin/python3 -c "print('%.10g' % (1e-7 / $k))")"
+        --set "${Q}IMPL-EX error tolerance=0.02" --set "$I")
+}
+FAST=(--set "${Q}Direct solver package=cholmod" --set "${Q}Reuse factorization=true" --set "${Q}Linear tolerance=1e-12")

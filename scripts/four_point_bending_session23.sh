@@ -21,13 +21,7 @@ OUT=${OUT:-output/fpb23}
 source scripts/four_point_bending_lib.sh
 wanted() { [ -z "$ONLY" ] || [[ " $ONLY " == *" $1 "* ]]; }
 END_MM=1.5
-K=$(/usr/bin/python3 -c "print('%.10g' % ($END_MM / 0.5))")
-TAIL=(--end-displacement "$(/usr/bin/python3 -c "print($END_MM * 1e-3)")"
-      --set "${Q}Control=opening" --set "${Q}Opening probes=opening_left, opening_right"
-      --set "${Q}Opening end=$(/usr/bin/python3 -c "print('%.10g' % (1e-3 * $K))")"
-      --set "${Q}Minimum step=$(/usr/bin/python3 -c "print('%.10g' % (1e-7 / $K))")"
-      --set "${Q}IMPL-EX error tolerance=0.02" --set "$I")
-FAST=(--set "${Q}Direct solver package=cholmod" --set "${Q}Reuse factorization=true" --set "${Q}Linear tolerance=1e-12")
+tail_to_mm $END_MM
 declare -A METHOD=([nl]=staggered_nonlocal [nlc]=staggered_nonlocal [rs]=rescaling [no]=none)
 # nlc_*: staggered nonlocal with the softening strain a point passes on to its neighbours' averages capped at the
 # failure strain (session 6's option, not in the seed). Its extra fine run was started and stopped at 0.06 mm: medium

@@ -132,18 +132,24 @@ namespace fracas
     prm.declare_entry("Isotropic damage", "false", Bool(),
                       "Spherical damage surface of radius max |principal effective strain| "
                       "(seed Remarks 1-2): stiffness (1 - w) L with the axis-1 law.");
-    prm.declare_entry("Regularization", "none", Selection("none|rescaling|staggered nonlocal"),
+    prm.declare_entry("Regularization", "none",
+                      Selection("none|rescaling|staggered nonlocal|staggered nonlocal strain"),
                       "Operator on the effective softening strain (seed eq. 4.38): 'none' (local), "
                       "'rescaling' (eq. 4.53, factor h_e / h_ref), 'staggered nonlocal' (eq. 4.45; "
                       "the weights and neighbours' share are written into the committed state by "
-                      "the mesh-level operator).");
+                      "the mesh-level operator). 'staggered nonlocal strain' (not in the seed): "
+                      "integral-type nonlocal damage (Pijaudier-Cabot & Bazant 1987), the damage "
+                      "driven by the bell-kernel average of the strain tensor within 'Nonlocal "
+                      "radius' (the point's own current strain and its neighbours' converged ones, "
+                      "the staggering of eq. 4.44) with the local law; the stress from the point's "
+                      "own strain.");
     prm.declare_entry("Reference element size", "1e-3", Double(0.),
                       "h_ref (m): element size the damage law was calibrated on (seed eq. 4.52); "
                       "used by 'rescaling'.");
     prm.declare_entry("Nonlocal radius", "0", Double(0.),
-                      "R (m) of the bell kernel (seed eq. 4.41) of 'staggered nonlocal': the "
-                      "softening strains of the quadrature points within R are averaged; must "
-                      "be positive with that regularization.");
+                      "R (m) of the bell kernel (seed eq. 4.41) of 'staggered nonlocal' (the "
+                      "softening strains of the quadrature points within R are averaged) and of "
+                      "'staggered nonlocal strain' (their strains); must be positive with either.");
     prm.declare_entry("Nonlocal volume weights", "false", Bool(),
                       "'staggered nonlocal': false = the seed's weights alpha(r) over the "
                       "quadrature points (eq. 4.42); true = alpha(r) times each point's "
@@ -303,9 +309,10 @@ namespace fracas
 
     p.isotropic = prm.get_bool("Isotropic damage");
     const std::string reg = prm.get("Regularization");
-    p.regularization      = reg == "none"      ? damage::Regularization::none :
-                            reg == "rescaling" ? damage::Regularization::rescaling :
-                                                 damage::Regularization::staggered_nonlocal;
+    p.regularization      = reg == "none"               ? damage::Regularization::none :
+                            reg == "rescaling"          ? damage::Regularization::rescaling :
+                            reg == "staggered nonlocal" ? damage::Regularization::staggered_nonlocal :
+                                                          damage::Regularization::staggered_nonlocal_strain;
     p.reference_element_size = prm.get_double("Reference element size");
     if (p.regularization == damage::Regularization::rescaling)
       require(p.reference_element_size > 0., path + "Reference element size",
@@ -371,8 +378,7 @@ namespace fracas
   template <int dim>
   unsigned int OrthotropicDamage<dim>::n_state_variables() const
   {
-    return parameters.implex ? damage::OrthotropicDamageModel::n_state_implex :
-                               damage::OrthotropicDamageModel::n_state;
+    return damage::OrthotropicDamageModel::state_size(parameters);
   }
 
   template <int dim>
@@ -434,18 +440,32 @@ namespace fracas
     // The hook of OrthotropicDamageModel (eq. 4.45): the neighbours' softening strains k_s#
     // (state softening + #) averaged into nonlocal_neighbour_share + #, alpha*_II into
     // nonlocal_self_weight.
+    // staggered nonlocal strain: the neighbours' converged strains (state strain + k, Mandel
+    // GCS; in 2D the in-plane components 0, 1, 5) into strain_share_index() + #.
     using S = damage::OrthotropicDamageModel;
     NonlocalRequest r;
-    if (parameters.regularization != damage::Regularization::staggered_nonlocal)
+    const bool strain_field = parameters.regularization == damage::Regularization::staggered_nonlocal_strain;
+    if (parameters.regularization != damage::Regularization::staggered_nonlocal && !strain_field)
       return r;
     require(nonlocal_radius > 0., path + "Nonlocal radius",
-            "must be positive with Regularization = staggered nonlocal");
+            std::string("must be positive with Regularization = staggered nonlocal") +
+              (strain_field ? " strain" : ""));
     r.enabled        = true;
     r.radius         = nonlocal_radius;
     r.volume_weights = nonlocal_volume_weights;
-    r.field          = {S::softening, S::softening + 1, S::softening + 2};
     r.self_weight    = S::nonlocal_self_weight;
-    r.share          = S::nonlocal_neighbour_share;
+    if (!strain_field)
+      {
+        r.field = {S::softening, S::softening + 1, S::softening + 2};
+        r.share = S::nonlocal_neighbour_share;
+      }
+    else
+      {
+        r.field = dim == 3 ? std::vector<unsigned int>{S::strain, S::strain + 1, S::strain + 2,
+                                                       S::strain + 3, S::strain + 4, S::strain + 5} :
+                             std::vector<unsigned int>{S::strain, S::strain + 1, S::strain + 5};
+        r.share = S::strain_share_index(parameters);
+      }
     return r;
   }
 
@@ -461,7 +481,8 @@ FRACAS_REGISTER_MATERIAL(fracas::OrthotropicDamage, "orthotropic damage",
                          "Orthotropic continuum damage (seed Ch. 4, Box 4.1): ellipsoidal damage "
                          "surface in the material axes, Chow-Wang damage tensor, bilinear or "
                          "piecewise-linear laws, regularization none/rescaling/staggered nonlocal "
-                         "through the effective softening strain (eqs. 4.33-4.38). Tangent: damaged "
+                         "through the effective softening strain (eqs. 4.33-4.38), or the staggered "
+                         "nonlocal strain (not in the seed). Tangent: damaged "
                          "secant stiffness (consistent only while undamaged, or for isotropic damage "
                          "inside the surface), or optionally a consistent tangent by central "
                          "differences of the update.")

@@ -48,6 +48,9 @@ namespace fracas
                               "implex stress damage I", "implex stress damage II",
                               "implex stress damage III"})
           n.emplace_back(s);
+      if (prm.regularization == Regularization::staggered_nonlocal_strain)
+        for (unsigned int k = 0; k < 6; ++k)
+          n.push_back("nonlocal strain share " + std::to_string(k));
       return n;
     }
 
@@ -338,8 +341,34 @@ namespace fracas
     {
       std::copy(committed, committed + state_size(), state);
 
+      // staggered_nonlocal_strain: Box 4.1 is driven by the nonlocal strain alpha*_II eps +
+      // share (the neighbours' converged strains); the stress below uses the point's own eps.
+      const bool      nonlocal_strain = prm.regularization == Regularization::staggered_nonlocal_strain;
+      Eigen::Matrix3d eps_drive       = eps;
+      if (nonlocal_strain)
+        {
+          Vector6 e = to_mandel(eps);
+          if (plane == PlaneMode::plane_stress)
+            e[2] = 0.; // as the strain kept in the state (eps_33 is not a 2D unknown)
+          const double       alpha = committed[nonlocal_self_weight];
+          const unsigned int s0    = strain_share_index(prm);
+          if (plane == PlaneMode::three_d)
+            for (int k = 0; k < 6; ++k)
+              e[k] = alpha * e[k] + committed[s0 + k];
+          else
+            {
+              const int in_plane[3] = {0, 1, 5};
+              for (int k = 0; k < 3; ++k)
+                e[in_plane[k]] = alpha * e[in_plane[k]] + committed[s0 + k];
+              e[2] *= alpha; // plane strain: 0
+            }
+          eps_drive = from_mandel(e);
+        }
+      // The local law: no regularization, or the nonlocal strain (its law is the local one).
+      const bool local_law = prm.regularization == Regularization::none || nonlocal_strain;
+
       // Box 4.1 step 1: strain in the MCS, eps'_ij = Q'_ki Q'_lj eps_kl.
-      const Eigen::Matrix3d eps_m = prm.axes.transpose() * eps * prm.axes;
+      const Eigen::Matrix3d eps_m = prm.axes.transpose() * eps_drive * prm.axes;
       // Step 2: effective strain (eq. 4.17).
       const Eigen::Matrix3d kap = effective_strain(eps_m);
       // Step 3: principal directions (DCS, eq. 4.18) and trial principal effective strains.
@@ -473,7 +502,7 @@ namespace fracas
       double          failure_fraction = committed[failed_fraction];
       if (prm.isotropic)
         {
-          w.setConstant(prm.regularization == Regularization::none ?
+          w.setConstant(local_law ?
                           prm.law->damage(rho[0], prm.onset[0], prm.failure[0]) :
                           1. - kh[0] / rho[0]);
           failure_fraction = std::max(failure_fraction, x[0] / prm.failure[0]);
@@ -485,7 +514,7 @@ namespace fracas
             const double          own = surface_radius(rho, q);         // eq. 4.32
             const double          k0  = surface_radius(prm.onset, q);   // eq. 4.26, m = 0
             const double          k1  = surface_radius(prm.failure, q); // eq. 4.26, m = 1
-            if (prm.regularization == Regularization::none)
+            if (local_law)
               {
                 w[d]             = prm.law->damage(own, k0, k1);
                 failure_fraction = std::max(failure_fraction, own / k1);

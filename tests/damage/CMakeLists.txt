@@ -14,3 +14,5 @@ target_compile_definitions(damage_orthotropic_point PRIVATE FRACAS_SOURCE_DIR="$
 add_executable(damage_point_cost damage_point_cost.cc)
 target_link_libraries(damage_point_cost fracas_core)
 deal_ii_setup_target(damage_point_cost)
+# 'Regularization = staggered nonlocal strain' (session 24, not in the seed) at one point.
+fracas_add_unit_test(damage_nonlocal_strain_point nonlocal_strain_point.cc)

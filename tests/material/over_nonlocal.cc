@@ -16,6 +16,8 @@
 #include <fracas/material/effective_softening_strain.h>
 #include <fracas/material/orthotropic_damage.h>
 
+#include "../damage/damage_point.h"
+
 #include <cmath>
 #include <memory>
 #include <string>
@@ -41,61 +43,21 @@ namespace
 
   std::unique_ptr<OrthotropicDamage<2>> make(const std::string &settings)
   {
-    dealii::ParameterHandler prm;
-    prm.enter_subsection("Material model");
-    prm.enter_subsection("Orthotropic damage");
-    OrthotropicDamage<2>::declare_parameters(prm);
-    prm.leave_subsection();
-    prm.leave_subsection();
-    prm.parse_input_from_string("subsection Material model\nsubsection Orthotropic damage\n" + settings +
-                                "end\nend\n");
-    prm.enter_subsection("Material model");
-    prm.enter_subsection("Orthotropic damage");
-    auto m = std::make_unique<OrthotropicDamage<2>>();
-    m->parse_parameters(prm);
-    prm.leave_subsection();
-    prm.leave_subsection();
-    MaterialContext ctx;
-    ctx.dim   = 2;
-    ctx.plane = PlaneCondition::plane_stress;
-    m->initialize(ctx);
-    return m;
+    return damage_point::make<2>(settings, PlaneCondition::plane_stress);
   }
 
   /** One material point whose committed self weight and share an operator would write. */
-  struct Point
+  struct Point : damage_point::Point<2>
   {
-    explicit Point(const Material<2> &m)
-      : mat(m)
-      , committed(m.n_state_variables())
-      , state(m.n_state_variables())
-      , in(1)
-      , out(1)
-    {
-      m.initialize_state(dealii::make_array_view(committed));
-      state = committed;
-    }
+    using damage_point::Point<2>::Point;
     const MaterialOutputs<2> &step(const double eps_xx, const double self, const double share)
     {
       committed[Model::nonlocal_self_weight]     = self;
       committed[Model::nonlocal_neighbour_share] = share;
       SymmetricTensor<2, 2> e;
-      e[0][0]         = eps_xx;
-      in.strain[0]    = e;
-      in.committed[0] = dealii::ArrayView<const double>(committed.data(), committed.size());
-      in.state[0]     = dealii::make_array_view(state);
-      in.element_size = 1e-3;
-      in.need_tangent = true;
-      mat.evaluate(in, out);
-      committed = state;
-      return out;
+      e[0][0] = eps_xx;
+      return damage_point::Point<2>::step(e, 1e-3);
     }
-    double s(unsigned int i) const { return committed[i]; }
-
-    const Material<2>  &mat;
-    std::vector<double> committed, state;
-    MaterialInputs<2>   in;
-    MaterialOutputs<2>  out;
   };
 
   /** A uniaxial strain history into the tail of the law (loading, a partial unloading, reloading). */

@@ -48,7 +48,20 @@ namespace fracas
     {
       none,
       rescaling,
-      staggered_nonlocal
+      staggered_nonlocal,
+      /** Not in the seed (issue 5, session 24): the integral-type nonlocal damage of
+          Pijaudier-Cabot & Bazant (1987) in the seed's staggered form. The damage (Box 4.1 steps
+          1-7: effective strain, principal directions, surface, damage variables) is driven by the
+          nonlocal strain <eps>_I = alpha*_II eps_I(current) + sum_{J != I} alpha*_IJ _n eps_J
+          (eqs. 4.41-4.45 applied to the strain tensor, the neighbours' strains from the last
+          converged step), with the local law (no softening-strain split); the stress is the
+          damaged stiffness times the point's own strain. The point's own value enters the
+          average for every point, loading or not, so the damage-driving field is smooth on the
+          scale R whatever the element size (the seed's operator averages only the softening
+          strain, and its dissipation falls once R / h is large, results/four_point_bending.md).
+          The law is the local law on the scale R: its fracture energy per unit area is the
+          law's energy density times a width set by R, not by h_ref. */
+      staggered_nonlocal_strain
     };
 
     enum class EffectiveStrainMode
@@ -170,10 +183,24 @@ namespace fracas
         implex_previous_step   = 36, // 1: the committed step's size dt_n
         implex_stress_damage   = 37, // 3: the extrapolated w~ the stress of the step used (output)
         n_state_implex         = 40
+        // Regularization::staggered_nonlocal_strain only: the neighbours' share of the strain,
+        // 6 Mandel components (GCS; in 2D the first 3 hold components 0, 1, 5), appended after
+        // the implicit (33) or IMPL-EX (40) state: strain_share_index().
       };
+      /** Where the strain shares of staggered_nonlocal_strain start (33, or 40 with IMPL-EX). */
+      static unsigned int strain_share_index(const OrthotropicDamageParameters &p)
+      {
+        return p.implex ? n_state_implex : n_state;
+      }
+      /** The state size a model of these parameters has. */
+      static unsigned int state_size(const OrthotropicDamageParameters &p)
+      {
+        return strain_share_index(p) + (p.regularization == Regularization::staggered_nonlocal_strain ? 6 : 0);
+      }
       static std::vector<std::string> state_names();
-      /** The state size of this model: n_state, or n_state_implex with IMPL-EX. */
-      unsigned int state_size() const { return prm.implex ? n_state_implex : n_state; }
+      /** The state size of this model: n_state, or n_state_implex with IMPL-EX, and 6 more with
+          staggered_nonlocal_strain. */
+      unsigned int state_size() const { return state_size(prm); }
       /** state_names() for this model (the IMPL-EX variables appended when on). */
       std::vector<std::string> state_names_of_model() const;
 

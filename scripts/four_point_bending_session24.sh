@@ -1,0 +1,54 @@
+#!/bin/bash
+# Four-point bending, session 24: 'Regularization = staggered nonlocal strain' (not in the seed; integral-type nonlocal
+# damage, Pijaudier-Cabot & Bazant 1987, in the seed's staggered form: the damage driven by the bell-kernel average of
+# the strain, the point's own current strain and its neighbours' converged ones, with the local law) on the meshes of
+# session 23, against the seed's operator (the average of the softening strain) and rescaling, which session 23 ran.
+# Session 23's settings to 1.5 mm (spreader b = 0.505, the 1 % bump, opening + IMPL-EX error control at tolerance
+# 0.02, 0.3125 um base steps), R = 2.6 mm as for the seed's operator.
+#   bash scripts/four_point_bending_session24.sh [fracas command]   (OUT=output/fpb24; ONLY="ns_medium ..." runs some;
+#     TABLES_ONLY=1 rebuilds the tables; the tables also read session 23's runs, S23=output/fpb23)
+#   The extra fine run (CHOLMOD with the reuse, as in session 23) ran on two ranks:
+#     ONLY=ns_extra_fine bash scripts/four_point_bending_session24.sh scripts/fracas-np2
+# Runs: ns_{coarse,medium,h0p8333,fine,h0p5,extra_fine}. Writes results/four_point_bending_nonlocal_strain.{csv,md,png}.
+set -e
+cd "$(dirname "$0")/.."
+FRACAS=${1:-build/fracas}
+OUT=${OUT:-output/fpb24}
+S23=${S23:-output/fpb23}
+source scripts/four_point_bending_lib.sh
+wanted() { [ -z "$ONLY" ] || [[ " $ONLY " == *" $1 "* ]]; }
+END_MM=1.5
+tail_to_mm $END_MM
+H="Scene/Four point bending/Element size"
+declare -A SIZE=([h0p8333]=8.333333333e-4 [h0p5]=5e-4)
+ALL="ns_coarse ns_medium ns_h0p8333 ns_fine ns_h0p5 ns_extra_fine"
+mesh_of() { local m=${1#*_}; [ -n "${SIZE[$m]}" ] && echo custom || echo $m; }
+if [ -z "$TABLES_ONLY" ]; then
+  for run in $ALL; do
+    wanted $run || continue
+    m=${run#*_} extra=()
+    [ "$m" = extra_fine ] && extra=("${FAST[@]}")
+    [ -n "${SIZE[$m]}" ] && extra=(--set "$H=${SIZE[$m]}")
+    study $run "$(mesh_of $run)" staggered_nonlocal_strain 0.0003125 $SP "${TAIL[@]}" "${extra[@]}"
+  done
+fi
+[ -n "$ONLY" ] && exit 0
+runs=()
+label_of() { local m=${1#*_}; [ -n "${SIZE[$m]}" ] && echo $m | tr p . || echo $m; }
+for run in $ALL; do
+  runs+=(--run "$(label_of $run),staggered_nonlocal_strain:$OUT/$run/staggered_nonlocal_strain-$(mesh_of $run)")
+done
+for run in nl_coarse nl_medium nl_h0p8333 nl_fine nl_h0p5 nl_extra_fine rs_coarse rs_medium rs_h0p8333 rs_fine rs_h0p5; do
+  meth=staggered_nonlocal; [ "${run%%_*}" = rs ] && meth=rescaling
+  runs+=(--run "$(label_of $run),$meth:$S23/$run/$meth-$(mesh_of $run)")
+done
+require_runs "${runs[@]}"
+T="bash scripts/four_point_bending_session24.sh, build of $(git rev-parse --short HEAD); spreader 0.505, opening + error control 0.02, bump 1 % of the depth, to 1.5 mm; R = 2.6 mm"
+/usr/bin/python3 scripts/four_point_bending_session23.py --end-displacement "$(/usr/bin/python3 -c "print($END_MM * 1e-3)")" \
+  --csv results/four_point_bending_nonlocal_strain.csv --md results/four_point_bending_nonlocal_strain.md \
+  --png results/four_point_bending_nonlocal_strain.png --title "$T" "${runs[@]}" \
+  --group "staggered_nonlocal_strain=medium,fine,extra_fine" --group "staggered_nonlocal_strain=h0.8333,fine,extra_fine" \
+  --group "staggered_nonlocal_strain=fine,h0.5,extra_fine" --group "staggered_nonlocal_strain=h0.8333,fine,h0.5" \
+  --group "staggered_nonlocal_strain=coarse,medium,fine" --group "staggered_nonlocal_strain=medium,h0.8333,fine" \
+  --group "staggered_nonlocal=medium,fine,extra_fine" --group "staggered_nonlocal=h0.8333,fine,h0.5" \
+  --group "rescaling=coarse,medium,fine"
