@@ -32,3 +32,6 @@ fracas_add_script_test(regression_four_point_bending_imperfection ${CMAKE_CURREN
 # 2 ranks = 1 rank; refused without the direct solver. Direct solver package = cholmod gives KLU's
 # answers (also with the reuse on 2 ranks) and stops at once on a nonsymmetric tangent.
 fracas_add_script_test(regression_four_point_bending_reuse_factorization ${CMAKE_CURRENT_SOURCE_DIR}/reuse_factorization.py "regression;fast")
+# Regularization = staggered nonlocal strain (session 24, not in the seed): the medium beam to 0.5 mm
+# reproduces the study's run (peak, dissipation), above the seed operator's peak, crack between the plates.
+fracas_add_script_test(regression_four_point_bending_nonlocal_strain ${CMAKE_CURRENT_SOURCE_DIR}/nonlocal_strain.py "regression;fast")
