@@ -6,7 +6,8 @@ snap-backs, to a plate displacement of 1.5 mm, three meshes per method.
         --run "mesh,method:output_dir" [--run ...] --csv CSV --png PNG --md MD --title "..."
 
 --csv: one row per run: peak load, displacement at the peak, the load and the dissipated energy at
-       each plate displacement of --marks (mm), Newton iterations, steps, wall time.
+       each plate displacement of --marks (mm), the crack's energy per area and the width of its fully
+       damaged zone (damage >= 0.95) in the bottom 2.5 mm at the end, Newton iterations, steps, wall time.
 --md:  the spreads (max - min) / min across the meshes of each method (or of each --group), of the peak and of the
        dissipation at every mark (a Markdown table), and the end load as a share of the peak.
 --png: per method, load (top) and dissipation (bottom) against the plate displacement, one colour
@@ -56,6 +57,16 @@ def crack_energy(out):
     return float(w.sum()), float(w[near].sum() / (2.5e-3 * B))
 
 
+def band_width(out, damage=0.95):
+    """Mean width (mm) of the fully damaged zone (largest damage variable >= damage) in the bottom 2.5 mm of the beam:
+    its area there over 2.5 mm, the cells taken of equal area (110 x 15 mm over their number; the bump is 0.1 %)."""
+    with open(os.path.join(out, "damage_cells.csv")) as f:
+        c = list(csv.DictReader(f))
+    cell_area = 0.110 * 0.015 / len(c)
+    n = sum(1 for r in c if float(r["y"]) < 2.5e-3 and float(r["damage"]) >= damage)
+    return n * cell_area / 2.5e-3 * 1e3
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--run", action="append", required=True, help="mesh,method:output_dir")
@@ -83,7 +94,8 @@ def main():
             r["load_%gmm_N" % m] = at(d, P, m)
             r["dissipated_%gmm_J" % m] = at(d, D, m)
         tot, ga = crack_energy(out)
-        r.update({"points_dissipated_J": tot, "bottom_2p5mm_energy_per_area_J_m2": ga})
+        r.update({"points_dissipated_J": tot, "bottom_2p5mm_energy_per_area_J_m2": ga,
+                  "bottom_2p5mm_band_width_mm": band_width(out)})
         r.update({"reached_mm": d[-1], "newton_iterations": s["newton_iterations"], "steps": s["steps"],
                   "ranks": s["ranks"], "wall_s": s["wall_s"]})
         rows.append(r)
@@ -115,13 +127,13 @@ def main():
         lines.append("| %s | %s | %s | %s |" % (meth, " / ".join(r["mesh"] for r in rs), " | ".join(cells), endl))
     lines += ["", "Per run: peak (N) / dissipation (J) at each mark:", "",
               "| method | mesh | peak | " + " | ".join("%g mm" % m for m in marks) +
-              " | bottom 2.5 mm, J/m^2 | steps | ranks | wall (s) |",
-              "|---|---|---|" + "---|" * len(marks) + "---|---|---|---|"]
+              " | bottom 2.5 mm, J/m^2 | band width (mm) | steps | ranks | wall (s) |",
+              "|---|---|---|" + "---|" * len(marks) + "---|---|---|---|---|"]
     for r in rows:
-        lines.append("| %s | %s | %.1f | %s | %.0f | %d | %d | %.0f |" % (
+        lines.append("| %s | %s | %.1f | %s | %.0f | %.2f | %d | %d | %.0f |" % (
             r["method"], r["mesh"], r["peak_load_N"],
             " | ".join("%.4f" % r["dissipated_%gmm_J" % m] for m in marks), r["bottom_2p5mm_energy_per_area_J_m2"],
-            r["steps"], r["ranks"], r["wall_s"]))
+            r["bottom_2p5mm_band_width_mm"], r["steps"], r["ranks"], r["wall_s"]))
     with open(a.md, "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines))
