@@ -48,7 +48,8 @@ T="bash scripts/four_point_bending_session24.sh, build of $(git rev-parse --shor
   --csv results/four_point_bending_nonlocal_strain.csv --md results/four_point_bending_nonlocal_strain.md \
   --png results/four_point_bending_nonlocal_strain.png --title "$T" "${runs[@]}" \
   --group "staggered_nonlocal_strain=medium,fine,extra_fine" --group "staggered_nonlocal_strain=h0.8333,fine,extra_fine" \
-  --group "staggered_nonlocal_strain=fine,h0.5,extra_fine" --group "staggered_nonlocal_strain=h0.8333,fine,h0.5" \
+  --group "staggered_nonlocal_strain=fine,h0.5,extra_fine" --group "staggered_nonlocal_strain=h0.8333,h0.5,extra_fine" \
+  --group "staggered_nonlocal_strain=h0.8333,fine,h0.5" \
   --group "staggered_nonlocal_strain=coarse,medium,fine" --group "staggered_nonlocal_strain=medium,h0.8333,fine" \
   --group "staggered_nonlocal=medium,fine,extra_fine" --group "staggered_nonlocal=h0.8333,fine,h0.5" \
   --group "rescaling=coarse,medium,fine"
