@@ -7,6 +7,8 @@
 # 0.02, 0.3125 um base steps), R = 2.6 mm as for the seed's operator.
 #   bash scripts/four_point_bending_session24.sh [fracas command]   (OUT=output/fpb24; ONLY="ns_medium ..." runs some;
 #     TABLES_ONLY=1 rebuilds the tables; the tables also read session 23's runs, S23=output/fpb23)
+#   R_MM=5.2 OUT=output/fpb24r52 ONLY="ns_coarse ns_medium ns_fine" runs with that Nonlocal radius instead (the
+#     prm's 2.6 mm by default; the tables are of the default runs).
 #   The extra fine run (CHOLMOD with the reuse, as in session 23) ran on two ranks:
 #     ONLY=ns_extra_fine bash scripts/four_point_bending_session24.sh scripts/fracas-np2
 # Runs: ns_{coarse,medium,h0p8333,fine,h0p5,extra_fine}. Writes results/four_point_bending_nonlocal_strain.{csv,md,png}.
@@ -29,12 +31,31 @@ if [ -z "$TABLES_ONLY" ]; then
     m=${run#*_} extra=()
     [ "$m" = extra_fine ] && extra=("${FAST[@]}")
     [ -n "${SIZE[$m]}" ] && extra=(--set "$H=${SIZE[$m]}")
+    [ -n "$R_MM" ] && extra+=(--set "${M}Nonlocal radius=$(/usr/bin/python3 -c "print($R_MM * 1e-3)")")
     study $run "$(mesh_of $run)" staggered_nonlocal_strain 0.0003125 $SP "${TAIL[@]}" "${extra[@]}"
   done
 fi
 [ -n "$ONLY" ] && exit 0
 runs=()
 label_of() { local m=${1#*_}; [ -n "${SIZE[$m]}" ] && echo $m | tr p . || echo $m; }
+if [ -n "$R_MM" ]; then
+  # The runs with another R (TABLES_ONLY=1 R_MM=5.2 OUT=output/fpb24r52): coarse / medium / 0.8333 / fine, beside the
+  # default R's fine and extra fine (DEFAULT_OUT, output/fpb24), into results/four_point_bending_nonlocal_strain_R<R>.*
+  name=results/four_point_bending_nonlocal_strain_R$(echo $R_MM | tr . p)
+  for run in ns_coarse ns_medium ns_h0p8333 ns_fine; do
+    runs+=(--run "$(label_of $run),nonlocal_strain_R$R_MM:$OUT/$run/staggered_nonlocal_strain-$(mesh_of $run)")
+  done
+  for run in ns_fine ns_extra_fine; do
+    runs+=(--run "$(label_of $run),nonlocal_strain_R2.6:${DEFAULT_OUT:-output/fpb24}/$run/staggered_nonlocal_strain-$(mesh_of $run)")
+  done
+  require_runs "${runs[@]}"
+  T="bash scripts/four_point_bending_session24.sh with R_MM=$R_MM, build of $(git rev-parse --short HEAD); spreader 0.505, opening + error control 0.02, bump 1 %, to 1.5 mm"
+  /usr/bin/python3 scripts/four_point_bending_session23.py --end-displacement "$(/usr/bin/python3 -c "print($END_MM * 1e-3)")" \
+    --csv $name.csv --md $name.md --png $name.png --title "$T" "${runs[@]}" \
+    --group "nonlocal_strain_R$R_MM=coarse,medium,fine" --group "nonlocal_strain_R$R_MM=medium,h0.8333,fine" \
+    --group "nonlocal_strain_R$R_MM=coarse,medium,h0.8333,fine"
+  exit 0
+fi
 for run in $ALL; do
   runs+=(--run "$(label_of $run),staggered_nonlocal_strain:$OUT/$run/staggered_nonlocal_strain-$(mesh_of $run)")
 done
