@@ -461,9 +461,9 @@ namespace fracas
       }
     else
       {
-        r.field = dim == 3 ? std::vector<unsigned int>{S::strain, S::strain + 1, S::strain + 2,
-                                                       S::strain + 3, S::strain + 4, S::strain + 5} :
-                             std::vector<unsigned int>{S::strain, S::strain + 1, S::strain + 5};
+        r.field.clear();
+        for (unsigned int k = 0; k < (dim == 3 ? 6u : 3u); ++k)
+          r.field.push_back(S::strain + (dim == 3 ? k : S::in_plane_components[k]));
         r.share = S::strain_share_index(parameters);
       }
     return r;

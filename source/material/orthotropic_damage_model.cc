@@ -97,9 +97,8 @@ namespace fracas
       // sigma_33 = 0: condense the 33 row and column; 13 and 23 decouple from the in-plane
       // components because the MCS and the DCS share e_3 in 2D.
       Matrix6 R = Matrix6::Zero();
-      const int idx[3] = {0, 1, 5};
-      for (const int a : idx)
-        for (const int b : idx)
+      for (const unsigned int a : in_plane_components)
+        for (const unsigned int b : in_plane_components)
           R(a, b) = C(2, 2) > 0. ? C(a, b) - C(a, 2) * C(2, b) / C(2, 2) : C(a, b);
       return R;
     }
@@ -344,26 +343,24 @@ namespace fracas
       // staggered_nonlocal_strain: Box 4.1 is driven by the nonlocal strain alpha*_II eps +
       // share (the neighbours' converged strains); the stress below uses the point's own eps.
       const bool      nonlocal_strain = prm.regularization == Regularization::staggered_nonlocal_strain;
-      Eigen::Matrix3d eps_drive       = eps;
+      Eigen::Matrix3d eps_nonlocal;
       if (nonlocal_strain)
         {
-          Vector6 e = to_mandel(eps);
-          if (plane == PlaneMode::plane_stress)
-            e[2] = 0.; // as the strain kept in the state (eps_33 is not a 2D unknown)
           const double       alpha = committed[nonlocal_self_weight];
           const unsigned int s0    = strain_share_index(prm);
+          Vector6            e     = to_mandel(eps);
           if (plane == PlaneMode::three_d)
-            for (int k = 0; k < 6; ++k)
+            for (unsigned int k = 0; k < 6; ++k)
               e[k] = alpha * e[k] + committed[s0 + k];
           else
             {
-              const int in_plane[3] = {0, 1, 5};
-              for (int k = 0; k < 3; ++k)
-                e[in_plane[k]] = alpha * e[in_plane[k]] + committed[s0 + k];
-              e[2] *= alpha; // plane strain: 0
+              for (unsigned int k = 0; k < 3; ++k)
+                e[in_plane_components[k]] = alpha * e[in_plane_components[k]] + committed[s0 + k];
+              e[2] = 0.; // eps_33 is not a 2D unknown (plane stress) or zero (plane strain)
             }
-          eps_drive = from_mandel(e);
+          eps_nonlocal = from_mandel(e);
         }
+      const Eigen::Matrix3d &eps_drive = nonlocal_strain ? eps_nonlocal : eps;
       // The local law: no regularization, or the nonlocal strain (its law is the local one).
       const bool local_law = prm.regularization == Regularization::none || nonlocal_strain;
 

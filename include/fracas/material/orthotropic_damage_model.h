@@ -36,6 +36,7 @@
 #include <fracas/material/orthotropic_elasticity.h>
 #include <fracas/material/rescaling.h>
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -187,6 +188,10 @@ namespace fracas
         // 6 Mandel components (GCS; in 2D the first 3 hold components 0, 1, 5), appended after
         // the implicit (33) or IMPL-EX (40) state: strain_share_index().
       };
+      /** The Mandel components (11, 22, sqrt 2 * 12) a 2D problem has: the plane-stress
+          condensation keeps them, and staggered_nonlocal_strain averages them (the plugin's
+          request and the update read the shares in this order). */
+      static constexpr std::array<unsigned int, 3> in_plane_components{0, 1, 5};
       /** Where the strain shares of staggered_nonlocal_strain start (33, or 40 with IMPL-EX). */
       static unsigned int strain_share_index(const OrthotropicDamageParameters &p)
       {
