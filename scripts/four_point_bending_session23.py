@@ -45,10 +45,13 @@ def at(d, y, x):
     return float(y[i - 1] + w * (y[i] - y[i - 1]))
 
 
-def crack_energy(out):
-    """(total of the points' dissipated energy (J), energy per crack area in the bottom 2.5 mm (J/m^2))."""
+def read_cells(out):
     with open(os.path.join(out, "damage_cells.csv")) as f:
-        c = list(csv.DictReader(f))
+        return list(csv.DictReader(f))
+
+
+def crack_energy(c):
+    """(total of the points' dissipated energy (J), energy per crack area in the bottom 2.5 mm (J/m^2)); c: read_cells."""
     x = np.array([float(r["x"]) for r in c])
     y = np.array([float(r["y"]) for r in c])
     w = np.array([float(r["dissipated"]) for r in c]) * B
@@ -57,11 +60,10 @@ def crack_energy(out):
     return float(w.sum()), float(w[near].sum() / (2.5e-3 * B))
 
 
-def band_width(out, damage=0.95):
+def band_width(c, damage=0.95):
     """Mean width (mm) of the fully damaged zone (largest damage variable >= damage) in the bottom 2.5 mm of the beam:
-    its area there over 2.5 mm, the cells taken of equal area (110 x 15 mm over their number; the bump is 0.1 %)."""
-    with open(os.path.join(out, "damage_cells.csv")) as f:
-        c = list(csv.DictReader(f))
+    its area there over 2.5 mm, the cells taken of equal area (110 x 15 mm over their number; the bump is 0.1 %).
+    c: read_cells."""
     cell_area = 0.110 * 0.015 / len(c)
     n = sum(1 for r in c if float(r["y"]) < 2.5e-3 and float(r["damage"]) >= damage)
     return n * cell_area / 2.5e-3 * 1e3
@@ -93,9 +95,10 @@ def main():
         for m in marks:
             r["load_%gmm_N" % m] = at(d, P, m)
             r["dissipated_%gmm_J" % m] = at(d, D, m)
-        tot, ga = crack_energy(out)
+        cells = read_cells(out)
+        tot, ga = crack_energy(cells)
         r.update({"points_dissipated_J": tot, "bottom_2p5mm_energy_per_area_J_m2": ga,
-                  "bottom_2p5mm_band_width_mm": band_width(out)})
+                  "bottom_2p5mm_band_width_mm": band_width(cells)})
         r.update({"reached_mm": d[-1], "newton_iterations": s["newton_iterations"], "steps": s["steps"],
                   "ranks": s["ranks"], "wall_s": s["wall_s"]})
         rows.append(r)
