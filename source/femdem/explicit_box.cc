@@ -174,7 +174,7 @@ namespace fracas::femdem
   }
 
   void report_dem_metrics(Json &m, const std::vector<const DemRVE<3> *> &dems, const double coarse_critical_dt,
-                          const double xi_c, MPI_Comm comm)
+                          const double xi_c_input, MPI_Comm comm, const double mass_damping)
   {
     const unsigned             n_ranks = dealii::Utilities::MPI::n_mpi_processes(comm);
     const unsigned long        mine    = dem_steps(dems);
@@ -191,13 +191,17 @@ namespace fracas::femdem
     m.set("dem_relaxations_not_converged", dealii::Utilities::MPI::sum(c.unconverged, comm));
     m.set("dem_adoptions", dealii::Utilities::MPI::sum(c.adoptions, comm));
     m.set("dem_adoption_steps", dealii::Utilities::MPI::sum(c.adoption_steps, comm)); // part of dem_steps
+    const double w_c = 2. / coarse_critical_dt; // undamped omega_max^c of the coarse mesh
+    // a mass-proportional damping -c M v damps mode omega by the ratio c / (2 omega)
+    const double xi_c = mass_damping > 0. ? mass_damping / (2. * w_c) : xi_c_input;
+    m.set("coarse_damping_ratio", xi_c)
+      .set("coarse_damping_ratio_from", mass_damping > 0. ? "Mass damping" : "Coarse damping ratio");
     if (!dems.empty())
       {
         // time steps at both scales (seed eqs. 2.63-2.66)
         const auto  &cd   = dems.front()->data();
         const auto  &cs   = dems.front()->settings();
         const double xi_f = std::max(cs.contact.normal_damping, cs.contact.tangent_damping);
-        const double w_c  = 2. / coarse_critical_dt; // undamped omega_max^c of the coarse mesh
         const double dtc  = 2. / w_c * (std::sqrt(1 + xi_c * xi_c) - xi_c);
         const double psi  = (std::sqrt(1 + xi_c * xi_c) - xi_c) / (std::sqrt(1 + xi_f * xi_f) - xi_f);
         m.set("grains", cd.cell.n_grains()).set("porosity", cd.porosity).set("coordination", cd.coordination);

@@ -543,7 +543,7 @@ namespace fracas::femdem
         m.set("nonlocal_self_weight_min", w_min).set("nonlocal_self_weight_max", w_max);
         m.set("nonlocal_self_weight_mean", n_pts ? w_sum / n_pts : 0.);
       }
-    report_dem_metrics(m, dems, P.critical_time_step() * std::sqrt(mass_scaling), 0., comm);
+    report_dem_metrics(m, dems, P.critical_time_step() * std::sqrt(mass_scaling), 0., comm, mass_damping);
     Json &tm = s.object("timers");
     tm.set("preparation_s", prep_seconds).set("wall_s", wall);
   }

@@ -54,7 +54,8 @@ namespace fracas::femdem
     prm.declare_entry("Cell statistics interval", "100", Integer(1),
                       "Steps between the per-cell samples of cells.csv (porosity, coordination, grain rotations).");
     prm.declare_entry("Coarse damping ratio", "0", Double(0, 1), "xi^c of eqs. 2.65-2.66 (reported only; the damping "
-                      "applied is Mass damping).");
+                      "applied is Mass damping, and with Mass damping > 0 the reports use its ratio at the highest "
+                      "coarse mode, c / (2 omega_max), so this must then stay 0).");
     prm.declare_entry("Mass damping", "0", Double(0), "c (1/s) of a mass-proportional damping force -c M (v - v_ref) on "
                       "the free nodes and on the platen (seed §2.3.4: damping on the coarse problem for a static "
                       "equilibrium). 0: undamped; c dt must be below 1.");
@@ -95,6 +96,9 @@ namespace fracas::femdem
     require(time_step > 0 && time_step <= loading_time, where + "Time step", "must be in (0, Loading time]");
     require(mass_scaling > 0, where + "Mass scaling", "must be positive");
     require(mass_damping * time_step < 1., where + "Mass damping", "c dt must be below 1");
+    require(coarse_damping == 0. || mass_damping == 0., where + "Coarse damping ratio",
+            "is a reported ratio only; with Mass damping > 0 the ratio reported is the one that damping applies, so "
+            "leave this at 0");
     require(imperfect_row <= ny, where + "Imperfect row",
             "row " + std::to_string(imperfect_row) + " does not exist (Elements over height = " + std::to_string(ny) + ")");
     require(imperfect_column <= nx, where + "Imperfect column",
@@ -533,7 +537,8 @@ namespace fracas::femdem
     m.set("stopped_early", !stop_reason.empty()).set("last_step", stop_step);
     if (!stop_reason.empty())
       m.set("stop_reason", stop_reason);
-    report_dem_metrics(m, dems, P.critical_time_step() * std::sqrt(mass_scaling), coarse_damping, comm);
+    report_dem_metrics(m, dems, P.critical_time_step() * std::sqrt(mass_scaling), coarse_damping, comm,
+                       mass_damping);
     Json &tm = s.object("timers");
     tm.set("preparation_s", prep_seconds).set("wall_s", wall);
   }

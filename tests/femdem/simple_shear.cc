@@ -411,6 +411,9 @@ BOOST_AUTO_TEST_CASE(affine_damping_leaves_the_homogeneous_shear_alone)
   const auto n = read_csv("femdem_simple_shear_damp_affine/nodes.csv");
   BOOST_TEST(n.at("u_x")[4 + 1] == 0.5 * 1e-3 * 0.02, boost::test_tools::tolerance(0.005));
   BOOST_TEST(metric(s_affine, "mass_damping") == 1e4);
+  // the damping ratio of eqs. 2.65-2.66 is the one Mass damping gives the highest coarse mode, c / (2 omega_max)
+  const double dt_cr = metric(s_affine, "coarse_critical_time_step_mass_scaled");
+  BOOST_TEST(metric(s_affine, "coarse_damping_ratio") == 1e4 * dt_cr / 4., boost::test_tools::tolerance(1e-12));
   // c dt >= 1 is refused by name
   bool refused = false;
   try
@@ -420,6 +423,18 @@ BOOST_AUTO_TEST_CASE(affine_damping_leaves_the_homogeneous_shear_alone)
   catch (const InputError &e)
     {
       refused = std::string(e.what()).find("Mass damping") != std::string::npos;
+    }
+  BOOST_TEST(refused);
+  // a Coarse damping ratio beside Mass damping would report a ratio that is not applied: refused by name
+  refused = false;
+  try
+    {
+      run(elastic_block("    set Mass damping = 1e4\n    set Coarse damping ratio = 0.1\n"), "femdem_simple_shear_xi_bad",
+          s_bad);
+    }
+  catch (const InputError &e)
+    {
+      refused = std::string(e.what()).find("Coarse damping ratio") != std::string::npos;
     }
   BOOST_TEST(refused);
 }

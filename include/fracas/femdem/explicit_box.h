@@ -95,7 +95,9 @@ namespace fracas::femdem
       dem_relaxations_not_converged, dem_adoptions, dem_adoption_steps (switched points' cells brought
       to their state; part of dem_steps), and with DEM RVEs the grains, the fine and coarse time steps
       and alpha of eqs. 2.63-2.66 (coarse_critical_dt: the coarse critical step eq. 2.65 of the
-      run, after any mass scaling; xi_c: the coarse damping ratio). */
+      run, after any mass scaling; xi_c: the coarse damping ratio). With mass_damping c > 0 the
+      ratio of eqs. 2.65-2.66 is the one that damping gives the highest coarse mode, c / (2 omega_max^c),
+      and xi_c must be 0; coarse_damping_ratio reports the ratio used. */
   void report_dem_metrics(Json &m, const std::vector<const DemRVE<3> *> &dems, double coarse_critical_dt,
-                          double xi_c, MPI_Comm comm);
+                          double xi_c, MPI_Comm comm, double mass_damping = 0.);
 } // namespace fracas::femdem
