@@ -56,3 +56,17 @@ tail_to_mm() {
         --set "${Q}IMPL-EX error tolerance=0.02" --set "$I")
 }
 FAST=(--set "${Q}Direct solver package=cholmod" --set "${Q}Reuse factorization=true" --set "${Q}Linear tolerance=1e-12")
+# Sessions 23-25: the run names PREFIX_MESH, MESH one of the prm's meshes or a custom size in SIZE (h0p8333: 0.8333 mm);
+# mesh_of gives the study's --meshes value, label_of the tables' label (h0.8333).
+declare -A SIZE=([h0p8333]=8.333333333e-4 [h0p5]=5e-4)
+mesh_of() { local m=${1#*_}; [ -n "${SIZE[$m]}" ] && echo custom || echo $m; }
+label_of() { local m=${1#*_}; [ -n "${SIZE[$m]}" ] && echo $m | tr p . || echo $m; }
+# tail_run RUN METHOD [--set ...]: the run RUN with the session settings of TAIL (tail_to_mm first), the spreader and
+# 0.3125 um base steps; a custom mesh gets its Element size, extra fine the direct solver FAST.
+tail_run() {
+  local run=$1 meth=$2 m=${1#*_} extra=()
+  shift 2
+  [ "$m" = extra_fine ] && extra=("${FAST[@]}")
+  [ -n "${SIZE[$m]}" ] && extra=(--set "Scene/Four point bending/Element size=${SIZE[$m]}")
+  study $run "$(mesh_of $run)" $meth 0.0003125 $SP "${TAIL[@]}" "${extra[@]}" "$@"
+}

@@ -27,29 +27,23 @@ declare -A METHOD=([nl]=staggered_nonlocal [nlc]=staggered_nonlocal [rs]=rescali
 # failure strain (session 6's option, not in the seed). Its extra fine run was started and stopped at 0.06 mm: medium
 # and fine already carry 91 and 146 N at 1.5 mm (a plateau the law does not have), so it is not mesh-objective.
 CAP=(--set "${M}Averaged softening strain cap=failure strain")
-# custom meshes (Mesh = custom): the run name's h0p8333 / h0p5 is the element size in mm
-H="Scene/Four point bending/Element size"
-declare -A SIZE=([h0p8333]=8.333333333e-4 [h0p5]=5e-4)
+# custom meshes (Mesh = custom): the run name's h0p8333 / h0p5 is the element size in mm (SIZE of the library)
 ALL="rs_coarse rs_medium rs_h0p8333 rs_fine rs_h0p5 nl_coarse nl_medium nl_h0p8333 nl_fine nl_h0p5 nl_extra_fine no_coarse no_medium no_fine
      nlc_medium nlc_fine"
-mesh_of() { local m=${1#*_}; [ -n "${SIZE[$m]}" ] && echo custom || echo $m; }
 if [ -z "$TABLES_ONLY" ]; then
   for run in $ALL; do
     wanted $run || continue
-    m=${run#*_} extra=()
-    [ "$m" = extra_fine ] && extra=("${FAST[@]}")
-    [ -n "${SIZE[$m]}" ] && extra=(--set "$H=${SIZE[$m]}")
-    [ "${run%%_*}" = nlc ] && extra+=("${CAP[@]}")
-    study $run "$(mesh_of $run)" ${METHOD[${run%%_*}]} 0.0003125 $SP "${TAIL[@]}" "${extra[@]}"
+    extra=()
+    [ "${run%%_*}" = nlc ] && extra=("${CAP[@]}")
+    tail_run $run ${METHOD[${run%%_*}]} "${extra[@]}"
   done
 fi
 [ -n "$ONLY" ] && exit 0
 runs=()
 for run in $ALL; do
-  m=${run#*_} meth=${METHOD[${run%%_*}]}
-  label=$m; [ -n "${SIZE[$m]}" ] && label=$(echo $m | tr p .)
+  meth=${METHOD[${run%%_*}]}
   tab=$meth; [ "${run%%_*}" = nlc ] && tab=staggered_nonlocal_cap
-  runs+=(--run "$label,$tab:$OUT/$run/$meth-$(mesh_of $run)")
+  runs+=(--run "$(label_of $run),$tab:$OUT/$run/$meth-$(mesh_of $run)")
 done
 require_runs "${runs[@]}"
 T="bash scripts/four_point_bending_session23.sh, build of $(git rev-parse --short HEAD); spreader 0.505, opening + error control 0.02, bump 1 % of the depth, to 1.5 mm"

@@ -21,23 +21,17 @@ source scripts/four_point_bending_lib.sh
 wanted() { [ -z "$ONLY" ] || [[ " $ONLY " == *" $1 "* ]]; }
 END_MM=1.5
 tail_to_mm $END_MM
-H="Scene/Four point bending/Element size"
-declare -A SIZE=([h0p8333]=8.333333333e-4 [h0p5]=5e-4)
 ALL="ns_coarse ns_medium ns_h0p8333 ns_fine ns_h0p5 ns_extra_fine"
-mesh_of() { local m=${1#*_}; [ -n "${SIZE[$m]}" ] && echo custom || echo $m; }
 if [ -z "$TABLES_ONLY" ]; then
   for run in $ALL; do
     wanted $run || continue
-    m=${run#*_} extra=()
-    [ "$m" = extra_fine ] && extra=("${FAST[@]}")
-    [ -n "${SIZE[$m]}" ] && extra=(--set "$H=${SIZE[$m]}")
-    [ -n "$R_MM" ] && extra+=(--set "${M}Nonlocal radius=$(/usr/bin/python3 -c "print($R_MM * 1e-3)")")
-    study $run "$(mesh_of $run)" staggered_nonlocal_strain 0.0003125 $SP "${TAIL[@]}" "${extra[@]}"
+    extra=()
+    [ -n "$R_MM" ] && extra=(--set "${M}Nonlocal radius=$(/usr/bin/python3 -c "print($R_MM * 1e-3)")")
+    tail_run $run staggered_nonlocal_strain "${extra[@]}"
   done
 fi
 [ -n "$ONLY" ] && exit 0
 runs=()
-label_of() { local m=${1#*_}; [ -n "${SIZE[$m]}" ] && echo $m | tr p . || echo $m; }
 if [ -n "$R_MM" ]; then
   # The runs with another R (TABLES_ONLY=1 R_MM=5.2 OUT=output/fpb24r52): coarse / medium / 0.8333 / fine, beside the
   # default R's fine and extra fine (DEFAULT_OUT, output/fpb24), into results/four_point_bending_nonlocal_strain_R<R>.*
