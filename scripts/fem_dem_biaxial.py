@@ -442,7 +442,10 @@ def write_md(runs, spreads, strains):
                                         for m, nx, ny in MESHES) + ". All element sizes are below R = 6.75 mm: the "
              "`nonlocal strain increment` refuses an R with no neighbour within it, so the 10 mm elements of a 4 x 10 mesh "
              "cannot be run nonlocal with the seed's 2R = 13.5 mm.")
-    L.append(f"- Coarse mass scaling x{mt['mass_scaling']:g}, time step 0.9 x the critical step of each mesh, no coarse damping; "
+    damping = (f"Mass damping c = {mt['mass_damping']:g} 1/s referred to {mt.get('damping_reference', 'rest')}"
+               + (f" (damping ratio {mt['coarse_damping_ratio']:.4f} at the highest coarse mode)" if "coarse_damping_ratio" in mt else "")
+               if mt.get("mass_damping", 0) > 0 else "no coarse damping")
+    L.append(f"- Coarse mass scaling x{mt['mass_scaling']:g}, time step 0.9 x the critical step of each mesh, {damping}; "
              f"loading time {mt['loading_time']:g} s = {mt['loading_time_in_axial_periods']:.1f} axial periods of the column "
              f"(4 H / c_p with the probed P-wave modulus), to {100 * mt['final_axial_strain']:.1f} % axial strain.")
     L.append("- **Nonlocal:** the decorator `nonlocal strain increment` (seed eq. 2.58) around `rve-driven`, R = 6.75 mm "
