@@ -8,6 +8,11 @@
 #   on 0.5 mm falls from 338.2 to 330.9 N with it: at 0.02 the finer meshes' peaks are not step-converged).
 # Session 23's settings to 1.5 mm (spreader b = 0.505, the 1 % bump, opening + IMPL-EX error control 0.02, 0.3125 um
 # base steps); extra fine with CHOLMOD + reuse, as the nonlocal extra fine runs.
+#   PEAK=1 bash scripts/four_point_bending_session25.sh: instead, rescaling to 0.3 mm (past the peak) at IMPL-EX error
+#     tolerance 0.00125 on 0.8333 / fine / 0.5 / extra fine ($OUT/rspeak0p00125_*; ONLY works here too), then their
+#     peaks (the step convergence of rescaling's peak).
+#   NS_TOL=1 bash scripts/four_point_bending_session25.sh: instead, the nonlocal strain operator to 0.5 mm at tolerance
+#     0.005 on 0.8333 / fine ($OUT/nstol0p005_*), then their peaks and dissipation (its step convergence).
 #   bash scripts/four_point_bending_session25.sh [fracas command]   (OUT=output/fpb25; ONLY="no_h0p5 ..." runs some;
 #     TABLES_ONLY=1 rebuilds the tables, which also read session 23's runs (S23=output/fpb23) and session 24's
 #     (S24=output/fpb24)). Writes results/four_point_bending_common_set.{csv,md,png}.
@@ -19,23 +24,41 @@ S23=${S23:-output/fpb23}
 S24=${S24:-output/fpb24}
 source scripts/four_point_bending_lib.sh
 wanted() { [ -z "$ONLY" ] || [[ " $ONLY " == *" $1 "* ]]; }
+# peak_of RUN METHOD: the peak (and the dissipation to the end) of a study run
+peak_of() {
+  local f=$OUT/$1/results/four_point_bending.csv
+  [ -f "$f" ] && /usr/bin/python3 -c "import csv; r = next(csv.DictReader(open('$f'))); print('$(label_of $1) $2: peak', round(float(r['peak_load_N']), 2), 'N at', round(float(r['disp_at_peak_mm']), 4), 'mm, dissipated', round(float(r['dissipated_J']), 5), 'J')"
+  return 0
+}
+if [ -n "$NS_TOL" ]; then
+  tail_to_mm 0.5
+  for run in nstol0p005_h0p8333 nstol0p005_fine; do
+    wanted $run && tail_run $run staggered_nonlocal_strain --set "${Q}IMPL-EX error tolerance=0.005"
+  done
+  for run in nstol0p005_h0p8333 nstol0p005_fine; do peak_of $run staggered_nonlocal_strain; done
+  exit 0
+fi
+if [ -n "$PEAK" ]; then
+  tail_to_mm 0.3
+  for run in rspeak0p00125_h0p8333 rspeak0p00125_fine rspeak0p00125_h0p5 rspeak0p00125_extra_fine; do
+    wanted $run && tail_run $run rescaling --set "${Q}IMPL-EX error tolerance=0.00125"
+  done
+  for run in rspeak0p00125_h0p8333 rspeak0p00125_fine rspeak0p00125_h0p5 rspeak0p00125_extra_fine; do
+    peak_of $run rescaling
+  done
+  exit 0
+fi
 END_MM=1.5
 tail_to_mm $END_MM
 declare -A METHOD=([nl]=staggered_nonlocal [ns]=staggered_nonlocal_strain [rs]=rescaling [rt]=rescaling [no]=none)
 TIGHT=(--set "${Q}IMPL-EX error tolerance=0.005")
-H="Scene/Four point bending/Element size"
-declare -A SIZE=([h0p8333]=8.333333333e-4 [h0p5]=5e-4)
 ALL="no_h0p8333 no_h0p5 rs_extra_fine no_extra_fine rt_coarse rt_medium rt_h0p8333 rt_fine rt_h0p5 rt_extra_fine"
-mesh_of() { local m=${1#*_}; [ -n "${SIZE[$m]}" ] && echo custom || echo $m; }
-label_of() { local m=${1#*_}; [ -n "${SIZE[$m]}" ] && echo $m | tr p . || echo $m; }
 if [ -z "$TABLES_ONLY" ]; then
   for run in $ALL; do
     wanted $run || continue
-    m=${run#*_} extra=()
-    [ "$m" = extra_fine ] && extra=("${FAST[@]}")
-    [ -n "${SIZE[$m]}" ] && extra=(--set "$H=${SIZE[$m]}")
-    [ "${run%%_*}" = rt ] && extra+=("${TIGHT[@]}")
-    study $run "$(mesh_of $run)" ${METHOD[${run%%_*}]} 0.0003125 $SP "${TAIL[@]}" "${extra[@]}"
+    extra=()
+    [ "${run%%_*}" = rt ] && extra=("${TIGHT[@]}")
+    tail_run $run ${METHOD[${run%%_*}]} "${extra[@]}"
   done
 fi
 [ -n "$ONLY" ] && exit 0
