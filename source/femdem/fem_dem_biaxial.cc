@@ -109,6 +109,10 @@ namespace fracas::femdem
                       "The bottom nodes with x <= this fraction of the width are fixed in x (rough), the others are "
                       "free in x (smooth); all are fixed in y. The corner x = 0 is always pinned. 0.5: the "
                       "asymmetric bottom of this scene (0: only the corner, which a homogeneous field satisfies).");
+    prm.declare_entry("Top platen", "smooth", dealii::Patterns::Selection("smooth|rough|tilting"),
+                      "smooth: the top nodes free in x; rough: fixed in x; tilting: smooth, and the platen rigid but "
+                      "free to rotate about its centre (whose vertical displacement is the prescribed one), so it "
+                      "carries no moment and a one-sided band can rotate it (the tilt is in biaxial.csv).");
     prm.declare_entry("Weak zone radius", "0", Double(0),
                       "A weak zone that starts the band (as the imperfect cells of the simple shear): the points within "
                       "this radius (m) of the zone's centre are served by the RVE of slot 'Weak zone RVE' from the "
@@ -136,6 +140,7 @@ namespace fracas::femdem
     mass_damping     = prm.get_double("Mass damping");
     damp_affine      = prm.get("Damping reference") == "affine";
     rough_fraction   = prm.get_double("Rough bottom fraction");
+    top_platen       = prm.get("Top platen");
     slow_strain      = prm.get_double("Slow strain");
     slow_time        = prm.get_double("Slow time");
     output_interval  = prm.get_integer("Output interval");
@@ -252,6 +257,14 @@ namespace fracas::femdem
     for (unsigned i = 0; i <= nx; ++i)
       if (i == 0 || i * hx <= rough_fraction * width * (1. + 1e-12))
         bottom_fixed_x[i] = 1, ++n_rough;
+    // the top platen: rough (its nodes fixed in x), or tilting (rigid, free to rotate about its centre by theta)
+    const bool rough_top = top_platen == "rough", tilting = top_platen == "tilting";
+    double     theta = 0., omega = 0., J_top = 0.; // the tilt, its rate, the inertia sum M_i (x_i - W/2)^2
+    auto       lever = [&](const unsigned i) { return i * hx - 0.5 * width; };
+    for (unsigned i = 0; i <= nx; ++i)
+      J_top += M[gid(i, ny, 1)] * lever(i) * lever(i);
+    // the top's vertical displacement at its centre (the prescribed one; with a tilt the corners differ)
+    auto u_top_centre = [&]() { return U[gid(0, ny, 1)] + theta * 0.5 * width; };
     // a free dof: integrated by the explicit loop (the others are prescribed)
     auto free_dof = [&](const unsigned g) {
       const unsigned j = row_of(g), c = comp_of(g);
@@ -260,7 +273,7 @@ namespace fracas::femdem
       if (j == 0)
         return c == 0 && !bottom_fixed_x[col_of(g)];
       if (j == ny)
-        return c == 0; // the smooth top: u_y prescribed
+        return c == 0 && !rough_top; // u_y prescribed (the centre's, with a tilt)
       return true;
     };
     const double area = width * thickness;
@@ -331,17 +344,18 @@ namespace fracas::femdem
         csv << std::setprecision(10)
             << "time,step,axial_strain,u_top,sigma_axial_top,sigma_axial_bottom,q_top,q_bottom,sigma_xx_points,"
                "sigma_yy_points,mean_stress_points,lateral_strain,volumetric_strain,kinetic_energy,work,"
-               "kinetic_over_work,dem_steps,wall_s\n";
+               "kinetic_over_work,dem_steps,wall_s,top_tilt,top_moment\n";
         ecsv << std::setprecision(10)
              << "step,axial_strain,row,column,x_center,y_center,eps_xx,eps_yy,gamma_xy,sigma_xx,sigma_yy,sigma_xy,"
                 "mean_stress,slot,variant\n";
       }
     double R_top = 0., R_bot = 0., KE = 0., W_ext = 0.;
+    double M_top = 0., max_moment_ratio_after_ramp = 0.; // the driver's moment on the specimen about the top's centre
     double peak_q = -1e300, peak_strain = 0., max_mismatch_after_ramp = 0., max_ke_ratio_after_ramp = 0.;
     double sxx_dev_max = 0.;
     auto   wall_now = [&]() { return std::chrono::duration<double>(clock::now() - t0).count(); };
     auto   write_rows = [&](const unsigned long n, const bool with_elements) {
-      const double t = n * dt, u_top = U[gid(0, ny, 1)], strain = -u_top / height;
+      const double t = n * dt, u_top = u_top_centre(), strain = -u_top / height;
       sample();
       const unsigned long ds = dealii::Utilities::MPI::sum(dem_steps(dems), comm);
       double sxx = 0., syy = 0., pm = 0.;
@@ -357,7 +371,8 @@ namespace fracas::femdem
       const double sa_top = -R_top / area, sa_bot = -R_bot / area;
       csv << t << ',' << n << ',' << strain << ',' << u_top << ',' << sa_top << ',' << sa_bot << ',' << sa_top - p0
           << ',' << sa_bot - p0 << ',' << sxx << ',' << syy << ',' << pm << ',' << lat << ',' << lat - strain << ','
-          << KE << ',' << W_ext << ',' << (W_ext > 0 ? KE / W_ext : 0.) << ',' << ds << ',' << wall_now() << '\n';
+          << KE << ',' << W_ext << ',' << (W_ext > 0 ? KE / W_ext : 0.) << ',' << ds << ',' << wall_now() << ','
+          << theta << ',' << M_top << '\n';
       if (with_elements)
         for (unsigned e = 0; e < n_el; ++e)
           {
@@ -404,7 +419,20 @@ namespace fracas::femdem
         for (const unsigned i : {0u, nx})
           for (unsigned j = 0; j <= ny; ++j)
             F[gid(i, j, 0)] += (i == 0 ? 1. : -1.) * p0 * thickness * hy * (j == 0 || j == ny ? 0.5 : 1.);
-        R_top = 0., R_bot = 0.;
+        // the tilting platen: J alpha = the moment of the top nodes' forces about the centre (damped as the free
+        // dofs, referred to no rotation: the homogeneous compression does not tilt it)
+        double theta_next = 0.;
+        if (tilting && n < n_steps)
+          {
+            double moment = 0.;
+            for (unsigned i = 0; i <= nx; ++i)
+              moment += F[gid(i, ny, 1)] * lever(i);
+            omega      = (damp_lo * omega + dt * moment / J_top) / damp_hi;
+            theta_next = theta + dt * omega;
+          }
+        // the top nodes' next vertical displacement
+        auto top_next = [&](const unsigned i) { return tilting ? u_next + theta_next * lever(i) : u_next; };
+        R_top = 0., R_bot = 0., M_top = 0.;
         for (unsigned g = 0; g < ng; ++g)
           {
             if (!std::isfinite(F[g]))
@@ -414,8 +442,12 @@ namespace fracas::femdem
             if (row_of(g) == 0)
               R_bot -= F[g]; // the support's force: M a - F with a = 0 (upwards positive)
             else if (row_of(g) == ny)
-              // what the driver applies: M a - F, a from the prescribed motion (at the end: -F)
-              R_top += (n < n_steps ? M[g] * ((u_next - U[g]) / dt - V[g]) / dt : 0.) - F[g];
+              {
+                // what the driver applies: M a - F, a from the prescribed motion (at the end: -F)
+                const double f = (n < n_steps ? M[g] * ((top_next(col_of(g)) - U[g]) / dt - V[g]) / dt : 0.) - F[g];
+                R_top += f;
+                M_top += f * lever(col_of(g));
+              }
           }
         R_bot = -R_bot; // as the top: the force on the specimen, negative in compression
         KE    = 0.;
@@ -426,9 +458,11 @@ namespace fracas::femdem
           {
             max_mismatch_after_ramp = std::max(max_mismatch_after_ramp, std::abs(R_top - R_bot) / std::max(std::abs(R_bot), 1e-300));
             max_ke_ratio_after_ramp = std::max(max_ke_ratio_after_ramp, W_ext > 0 ? KE / W_ext : 0.);
+            max_moment_ratio_after_ramp =
+              std::max(max_moment_ratio_after_ramp, std::abs(M_top) / std::max(std::abs(R_top) * width, 1e-300));
           }
         if (q_now > peak_q)
-          peak_q = q_now, peak_strain = -U[gid(0, ny, 1)] / height;
+          peak_q = q_now, peak_strain = -u_top_centre() / height;
         const bool out_el = n % element_interval == 0 || n == n_steps;
         if (out_el || n % output_interval == 0)
           {
@@ -460,12 +494,13 @@ namespace fracas::femdem
             if (free_dof(g))
               V[g] = (damp_lo * V[g] + dt * F[g] / M[g] + mass_damping * dt * V_ref[g]) / damp_hi;
             else if (row_of(g) == ny && comp_of(g) == 1)
-              V[g] = (u_next - U[g]) / dt; // the loaded top
+              V[g] = (top_next(col_of(g)) - U[g]) / dt; // the loaded top
             else
               V[g] = 0.;
             U[g] += dt * V[g];
           }
         W_ext += R_top * (u_next - u_now);
+        theta = theta_next;
 
         nodes.scatter(U, u.begin());
         u_old_g = u_g;
@@ -484,7 +519,8 @@ namespace fracas::femdem
             stop_step   = n;
             U           = U_prev;
             nodes.scatter(U, u.begin());
-            std::cout << "fem dem biaxial: stopped at step " << n << " (axial strain " << -U[gid(0, ny, 1)] / height
+            theta = theta_next - dt * omega; // U is back at step n
+            std::cout << "fem dem biaxial: stopped at step " << n << " (axial strain " << -u_top_centre() / height
                       << "): " << stop_reason << std::endl;
             break;
           }
@@ -494,7 +530,7 @@ namespace fracas::femdem
           {
             last_progress = now;
             std::cout << "fem dem biaxial (" << mesh_name << ", " << regularization << "): step " << n + 1 << " / "
-                      << n_steps << "  axial strain " << -U[gid(0, ny, 1)] / height << "  q " << q_now << " Pa  wall "
+                      << n_steps << "  axial strain " << -u_top_centre() / height << "  q " << q_now << " Pa  wall "
                       << wall_now() << " s" << std::endl;
           }
       }
@@ -510,12 +546,13 @@ namespace fracas::femdem
     Json &m = s.object("metrics");
     m.set("mesh", mesh_name).set("elements_x", nx).set("elements_y", ny).set("regularization", regularization);
     m.set("steps", n_steps).set("time_step", dt).set("loading_time", t_end).set("ramp_time", ramp_time);
-    m.set("final_axial_strain", -U[gid(0, ny, 1)] / height).set("top_velocity", v0);
+    m.set("final_axial_strain", -u_top_centre() / height).set("top_velocity", v0);
     m.set("slow_strain", slow_strain).set("slow_time", slow_time).set("slow_top_velocity", load.v1);
     m.set("confining_pressure", p0).set("mass_scaling", mass_scaling).set("mass_damping", mass_damping);
     m.set("damping_reference", damp_affine ? "affine" : "rest");
     m.set("weak_zone_radius", weak_radius).set("weak_zone_points", weak_points);
-    m.set("rough_bottom_nodes", n_rough);
+    m.set("rough_bottom_nodes", n_rough).set("top_platen", top_platen).set("final_top_tilt", theta);
+    m.set("max_top_moment_over_force_width_after_ramp", max_moment_ratio_after_ramp);
     m.set("coarse_critical_time_step_eq_2_65", P.critical_time_step());
     m.set("coarse_critical_time_step_mass_scaled", P.critical_time_step() * std::sqrt(mass_scaling));
     m.set("p_wave_modulus_probed", E).set("axial_period_mass_scaled", T1);

@@ -412,3 +412,51 @@ BOOST_AUTO_TEST_CASE(affine_damping_leaves_the_homogeneous_compression_alone)
   for (std::size_t k = e.at("row").size() - 8; k < e.at("row").size(); ++k)
     BOOST_TEST(-e.at("eps_yy")[k] == 1e-3, boost::test_tools::tolerance(0.03));
 }
+
+BOOST_AUTO_TEST_CASE(top_platens_rough_holds_the_top_row_and_tilting_carries_no_moment)
+{
+  // (a) The elastic block (only the corner pinned below): a rough top holds the top nodes in x, so the top row cannot
+  // expand laterally as the homogeneous field does and the block is stiffer than E / (1 - nu^2).
+  // (b) With the half-rough bottom the block is stiffer on its left: a rigid smooth top must carry a moment, a tilting
+  // one carries none (it rotates instead, its centre at the prescribed displacement). Damped (affine, c dt = 0.05), so
+  // the tilt settles.
+  const double sigma = 10e6 / (1 - 0.0625) * 1e-3;
+  auto text = [](const std::string &platen, const std::string &bottom) {
+    return elastic_block("    set Ramp time = 0\n    set Element output interval = 652\n    set Mass damping = 1000\n"
+                         "    set Damping reference = affine\n    set Top platen = " + platen + "\n" +
+                         "    set Rough bottom fraction = " + bottom + "\n");
+  };
+  Json s_rough, s_rigid, s_tilt;
+  run(text("rough", "0"), "femdem_biaxial_rough_top", s_rough);
+  run(text("smooth", "0.5"), "femdem_biaxial_rigid_top", s_rigid);
+  run(text("tilting", "0.5"), "femdem_biaxial_tilting_top", s_tilt);
+  const auto r = read_csv("femdem_biaxial_rough_top/biaxial.csv");
+  const auto e = read_csv("femdem_biaxial_rough_top/elements.csv");
+  double top_exx = 0., bottom_exx = 0.;
+  for (std::size_t k = e.at("row").size() - 8; k < e.at("row").size(); ++k)
+    {
+      if (e.at("row")[k] == 4.)
+        top_exx += e.at("eps_xx")[k] / 2.;
+      if (e.at("row")[k] == 1.)
+        bottom_exx += e.at("eps_xx")[k] / 2.;
+    }
+  BOOST_TEST_MESSAGE("rough top: sigma " << r.at("sigma_axial_top").back() << " (smooth " << sigma << "), eps_xx top row "
+                                         << top_exx << " bottom row " << bottom_exx);
+  BOOST_TEST(r.at("axial_strain").back() == 1e-3, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(r.at("sigma_axial_top").back() > 1.005 * sigma);
+  BOOST_TEST(top_exx < 0.75 * bottom_exx); // smooth: equal (the homogeneous field)
+
+  const auto g = read_csv("femdem_biaxial_rigid_top/biaxial.csv");
+  const auto t = read_csv("femdem_biaxial_tilting_top/biaxial.csv");
+  const double W = 0.02, F_rigid = std::abs(g.at("sigma_axial_top").back()) * W * 0.01,
+               F_tilt = std::abs(t.at("sigma_axial_top").back()) * W * 0.01;
+  BOOST_TEST_MESSAGE("rigid top: moment / (F W) " << g.at("top_moment").back() / (F_rigid * W) << ", tilt "
+                     << g.at("top_tilt").back() << "; tilting top: moment / (F W) " << t.at("top_moment").back() / (F_tilt * W)
+                     << ", tilt " << t.at("top_tilt").back() << ", axial strain " << t.at("axial_strain").back());
+  BOOST_TEST(g.at("top_tilt").back() == 0.);
+  BOOST_TEST(std::abs(g.at("top_moment").back()) > 5e-4 * F_rigid * W);
+  BOOST_TEST(std::abs(t.at("top_moment").back()) < 0.05 * std::abs(g.at("top_moment").back()));
+  BOOST_TEST(std::abs(t.at("top_tilt").back()) > 0.);
+  // the centre follows the prescribed displacement; the corners differ by the tilt
+  BOOST_TEST(t.at("axial_strain").back() == 1e-3, boost::test_tools::tolerance(1e-9));
+}

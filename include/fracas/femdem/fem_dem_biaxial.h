@@ -17,7 +17,10 @@
 //   several axial periods: a peak reached within a fraction of a period is reached first near the
 //   loaded top, which then takes all the deformation), or with `Ramp time = 0` at one velocity from
 //   the start with every node's initial vertical velocity that of the homogeneous solution,
-//   -v y / H (no wave runs down from the top); u_x free (a smooth platen);
+//   -v y / H (no wave runs down from the top); `Top platen`: smooth (u_x free), rough (u_x = 0), or
+//   tilting (smooth, and the platen is rigid but free to rotate about its centre, whose u_y is the
+//   prescribed one: u_y = u_c + theta (x - W/2), theta integrated from the moment of the top nodes'
+//   forces about the centre with the inertia sum M_i (x_i - W/2)^2, so the platen carries no moment);
 // - sides (x = 0, x = W): the constant confining pressure p0 as nodal forces p0 T l_j, l_j the
 //   node's tributary length (reference configuration, consistent with the small-strain stresses);
 // - bottom (y = 0), asymmetric: u_y = 0 everywhere; u_x = 0 on the nodes with x <= `Rough bottom
@@ -79,6 +82,7 @@ namespace fracas::femdem
     double       final_strain = 0.04, loading_time = 1., ramp_time = 0.1, time_step = 1e-3, mass_scaling = 1.;
     double       rough_fraction = 0.5, mass_damping = 0., slow_strain = 0., slow_time = 0.;
     bool         damp_affine    = false; // Damping reference = affine
+    std::string  top_platen     = "smooth"; // smooth | rough | tilting
     double       weak_radius = 0., weak_x = 0.5, weak_y = 0.5; // the weak zone (0: none)
     unsigned int weak_slot = 2;
     unsigned int nx = 8, ny = 21;
