@@ -13,6 +13,8 @@
 // (4) the weak zone: exactly the points within its radius are served by its RVE slot from the start.
 // (5) Mass damping referred to the affine field does not resist a homogeneous compression (referred to rest it does);
 // (6) Packing variants: each point starts from its variant's packing and stress; elements.csv names the variant.
+// (7) Top platen: a rough one holds the top row laterally; on the half-rough bottom a rigid smooth one carries a
+//     moment and a tilting one does not (it tilts).
 #define BOOST_TEST_MODULE femdem_biaxial
 #include <boost/test/unit_test.hpp>
 
