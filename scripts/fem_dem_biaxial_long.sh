@@ -12,6 +12,7 @@
 #   of one run, against which the spreads across meshes are read).
 #   SET="Section/Param=value; ...": extra --set arguments for every run (';'-separated), e.g.
 #   SET="Material model/Rve-driven/RVE 1/DEM/Packing variants=8" (session 20: each point starts from one of 8 packings).
+#   REGS=local: only these regularizations (default "local nonlocal").
 #   DEM_REF=out-dem/cell_size: add the pure-DEM 200-grain cells of scripts/dem_cell_size_softening.sh (seed 3 is the
 #   prm's cell) to the plot and the window table.
 # The committed sets (session 18): MESHES=coarse (the prm's rate), and MESHES="coarse medium" SLOW=9
@@ -28,6 +29,8 @@ OUT=${OUT:-out-fem-dem/biaxial_long}
 TAG=${TAG:-_long}
 SLOW=${SLOW:-1}
 MESHES=${MESHES:-coarse medium fine}
+REGS_SET=${REGS:-}
+REGS=${REGS:-local nonlocal}
 REPEAT=${REPEAT:-}
 SET=${SET:-}
 EXTRA=()
@@ -38,7 +41,7 @@ for s in "${sets[@]}"; do
 done
 mkdir -p "$OUT"
 if [ -z "${ANALYSE_ONLY:-}" ]; then
-  for mesh in $MESHES; do for reg in local nonlocal; do
+  for mesh in $MESHES; do for reg in $REGS; do
     biaxial_spawn "$mesh $reg" "$OUT/${mesh}_${reg}" "$mesh" "$reg" "$FINAL" "$SLOW" ${EXTRA[@]+"${EXTRA[@]}"}
   done; done
   for rep in $REPEAT; do
@@ -48,6 +51,6 @@ if [ -z "${ANALYSE_ONLY:-}" ]; then
   done
   wait
 fi
-PRODUCER="MESHES=\"$MESHES\" SLOW=$SLOW FINAL=$FINAL OUT=$OUT TAG=$TAG${REPEAT:+ REPEAT=\"$REPEAT\"}${SET:+ SET=\"$SET\"}${DEM_REF:+ DEM_REF=\"$DEM_REF\"} bash scripts/fem_dem_biaxial_long.sh"
+PRODUCER="MESHES=\"$MESHES\"${REGS_SET:+ REGS=\"$REGS\"} SLOW=$SLOW FINAL=$FINAL OUT=$OUT TAG=$TAG${REPEAT:+ REPEAT=\"$REPEAT\"}${SET:+ SET=\"$SET\"}${DEM_REF:+ DEM_REF=\"$DEM_REF\"} bash scripts/fem_dem_biaxial_long.sh"
 MESHES="$MESHES" OUT="$OUT" TAG="$TAG" FINAL="$FINAL" REPEAT="$REPEAT" DEM_REF="${DEM_REF:-}" PRODUCER="$PRODUCER" \
   /usr/bin/python3 scripts/fem_dem_biaxial.py --analyse
