@@ -4,11 +4,12 @@ scripts/fem_dem_biaxial.py does not tabulate.
   lateral scatter: the standard deviation over the points of sigma_xx / p0 at one element snapshot, averaged over the
                    snapshots in an axial strain window (session 20's measure of the coarse mesh's ringing: in
                    equilibrium every row carries p0 on average);
-  row means:       the mean -eps_yy of each element row, bottom to top, at the snapshot nearest to a strain.
+  row means:       the mean -eps_yy of each element row, bottom to top, at the snapshot nearest to a strain;
+  final tilt:      the top platen's tilt (rad) in the last row of biaxial.csv (0 for a platen that does not tilt).
 Only complete snapshots (every element) are read.
 
 Usage: /usr/bin/python3 scripts/fem_dem_biaxial_field_stats.py [--at 0.033] [--p0 416e3] [--csv F] LABEL:RUN_DIR ...
-Prints a table and writes it to F as CSV (columns label, scatter_1_3p5, scatter_3p5_10, at_strain, row_means_pct)."""
+Prints a table and writes it to F as CSV (columns label, scatter_1_3p5, scatter_3p5_10, at_strain, row_means_pct, final_tilt)."""
 import argparse, csv
 from collections import defaultdict
 import numpy as np
@@ -26,7 +27,8 @@ def stats(d, at, p0):
     win = lambda a, b: np.mean([np.std(sxx[s]) / p0 for s in full if a <= eps[s] < b])
     s_at = min(full, key=lambda s: abs(eps[s] - at))
     rows = [np.mean(eyy[s_at][j]) for j in sorted(eyy[s_at])]
-    return win(0.01, 0.035), win(0.035, 0.10 + 1e-9), eps[s_at], rows
+    last = list(csv.DictReader(open(d + "/biaxial.csv")))[-1]
+    return win(0.01, 0.035), win(0.035, 0.10 + 1e-9), eps[s_at], rows, float(last.get("top_tilt") or 0.)
 
 
 def main():
@@ -39,15 +41,15 @@ def main():
     out = []
     for spec in a.runs:
         label, d = spec.split(":", 1)
-        s1, s2, e, rows = stats(d, a.at, a.p0)
-        out.append((label, s1, s2, e, rows))
+        s1, s2, e, rows, tilt = stats(d, a.at, a.p0)
+        out.append((label, s1, s2, e, rows, tilt))
         print(f"{label}: lateral scatter 1-3.5 % {s1:.3f}, 3.5-10 % {s2:.3f}; row means of -eps_yy (%) at {100 * e:.2f} %, "
-              "bottom to top: " + " ".join("%.1f" % (100 * v) for v in rows))
+              "bottom to top: " + " ".join("%.1f" % (100 * v) for v in rows) + f"; final tilt {tilt:.4f}")
     if a.csv:
         with open(a.csv, "w") as f:
-            f.write("label,scatter_1_3p5,scatter_3p5_10,at_strain,row_means_pct\n")
-            for label, s1, s2, e, rows in out:
-                f.write(f"{label},{s1:.4f},{s2:.4f},{e:.5f}," + " ".join("%.2f" % (100 * v) for v in rows) + "\n")
+            f.write("label,scatter_1_3p5,scatter_3p5_10,at_strain,row_means_pct,final_tilt\n")
+            for label, s1, s2, e, rows, tilt in out:
+                f.write(f"{label},{s1:.4f},{s2:.4f},{e:.5f}," + " ".join("%.2f" % (100 * v) for v in rows) + f",{tilt:.5f}\n")
 
 
 if __name__ == "__main__":
