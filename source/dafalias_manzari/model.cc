@@ -211,7 +211,8 @@ namespace fracas
           case IntegrationStatus::ok:
             return "ok";
           case IntegrationStatus::too_many_substeps:
-            return "too many substeps (the increment needs a substep below dt_min)";
+            return "too many substeps (more than the integrator's cap in one increment: a stiff state; a larger "
+                   "Hardening denominator floor bounds h after a reversal)";
           case IntegrationStatus::non_finite:
             return "non-finite state";
         }

@@ -36,6 +36,11 @@ namespace fracas
       prm.declare_entry("Yield tolerance", "1e-9", Double(0), "Drift tolerance on f/p.");
       prm.declare_entry("Pressure floor", "0.05", Double(0), "Floor on p (kPa) as p -> 0 (liquefaction).");
       prm.declare_entry("Lode dependent flow", "true", Bool(), "DM2004 B, C terms of the deviatoric flow direction.");
+      prm.declare_entry("Hardening denominator floor", "1e-7", Double(0),
+                        "Floor of (alpha - alpha_in):n in h = b0 / ((alpha - alpha_in):n) (eq. 3.16). Right after a "
+                        "reversal h is huge; on the bounding surface of a dilating point the plastic modulus then "
+                        "swings between huge positive and negative values and the explicit substepping stalls (more "
+                        "than 200000 substeps in one increment). 1e-4 or more bounds h and lets it through.");
     }
 
     void parse_model_parameters(dealii::ParameterHandler &prm, const std::string &where, Parameters &constants,
@@ -54,9 +59,12 @@ namespace fracas
       settings.ftol                = prm.get_double("Yield tolerance");
       settings.p_floor             = prm.get_double("Pressure floor");
       settings.lode_dependent_flow = prm.get_bool("Lode dependent flow");
+      settings.h_denominator_floor = prm.get_double("Hardening denominator floor");
       require(settings.stol > 0 && settings.stol < 1, where + "Substep tolerance", "must lie in (0, 1)");
       require(settings.ftol > 0 && settings.ftol < 1e-2, where + "Yield tolerance", "must lie in (0, 1e-2)");
       require(settings.p_floor > 0, where + "Pressure floor", "must be > 0");
+      require(settings.h_denominator_floor > 0 && settings.h_denominator_floor < 1, where + "Hardening denominator floor",
+              "must lie in (0, 1)");
     }
   } // namespace dafalias_manzari
 } // namespace fracas

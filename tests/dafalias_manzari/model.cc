@@ -252,3 +252,45 @@ BOOST_AUTO_TEST_CASE(parameter_checks)
   BOOST_TEST(table_3_3("case 12b", true).lambda_c == 1.13);
   BOOST_TEST(table_3_3("case 12b").lambda_c == 0.113);
 }
+
+BOOST_AUTO_TEST_CASE(hardening_denominator_floor_lets_a_stiff_reversal_through)
+{
+  // A point of the biaxial scene with DM points (prm/fem_dem_biaxial_dm.prm, fine mesh, 5.3 %):
+  // dense, dilating, its alpha 1e-4 past alpha_in along n (a recent reversal, so h is huge) and on
+  // the bounding surface; the increment unloads it slightly. Its plastic modulus then swings
+  // between +-1e6 between substeps and the default floor (1e-7) stalls after 200000 substeps.
+  const double sigma_[6]    = {320.17911947839224, 3442.2773673659731, 1650.3819861765048, -71.057886413588577, 0, 0};
+  const double alpha_[6]    = {-0.81168554783354674, 0.89572868130658334, -0.084043133473021739, -0.038891217898089102, 0, 0};
+  const double z_[6]        = {3.1847124008424572, -3.8000382260002299, 0.61532582515791356, 0.062663239539079457, 0, 0};
+  const double alpha_in_[6] = {-0.81175306971810368, 0.89553541844320916, -0.083782348725065972, -0.038954688346093398, 0, 0};
+  const double deps_[6]     = {-4.3528204466430909e-05, -6.9975548073586413e-05, 0, -1.2974031949802844e-05, 0, 0};
+  auto         tensor       = [](const double *v) {
+    Tensor t;
+    t << v[0], v[3], v[4], v[3], v[1], v[5], v[4], v[5], v[2];
+    return t;
+  };
+  State s0;
+  s0.sigma         = tensor(sigma_);
+  s0.alpha         = tensor(alpha_);
+  s0.z             = tensor(z_);
+  s0.alpha_in      = tensor(alpha_in_);
+  s0.e             = 0.58650727864472829;
+  const Tensor     deps = tensor(deps_);
+  const Parameters prm  = case12b();
+  IntegratorSettings set = settings();
+  set.stol               = 1e-3; // the prm's
+  State s = s0;
+  BOOST_TEST((integrate(prm, set, s, deps) == IntegrationStatus::too_many_substeps));
+  BOOST_TEST((s.sigma - s0.sigma).norm() == 0.); // left at the start of the increment
+  // The reference: the default floor over 100 sub-increments.
+  State ref = s0;
+  for (int k = 0; k < 100; ++k)
+    BOOST_REQUIRE(integrate(prm, set, ref, deps / 100.) == IntegrationStatus::ok);
+  set.h_denominator_floor = 1e-4;
+  IntegratorStats st;
+  BOOST_REQUIRE(integrate(prm, set, s, deps, &st) == IntegrationStatus::ok);
+  BOOST_TEST_MESSAGE("floor 1e-4: " << st.substeps << " substeps; |sigma - ref| = " << (s.sigma - ref.sigma).norm()
+                                    << " kPa of " << ref.sigma.norm());
+  BOOST_TEST((s.sigma - ref.sigma).norm() < 0.05); // kPa, of about 3900 (measured 0.01)
+  BOOST_TEST(st.substeps < 5000u);                  // measured 1274
+}
