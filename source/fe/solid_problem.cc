@@ -208,6 +208,23 @@ namespace fracas
               << " m, " << double(n_pairs_total) / double(n_points_total)
               << " neighbours per point, self weight mean " << nonlocal_self_mean << " (min " << lo
               << ", max " << hi << ")" << std::endl;
+        // Ch. 2's averaged strain increment (eq. 2.58) is the strain the material sees: a negative
+        // eigenvalue of the weights is a negative-stiffness mode of the mesh, which an explicit
+        // run amplifies whatever its time step (results/fem_dem_biaxial_dm.md). The softening
+        // strains of Ch. 4 are not a stiffness, so their average is not checked.
+        if (request.current_strain_increment)
+          {
+            nonlocal_eigenvalue_bound = op.smallest_eigenvalue_bound();
+            pcout << "staggered nonlocal: smallest eigenvalue of the weights <= " << nonlocal_eigenvalue_bound
+                  << std::endl;
+            if (nonlocal_eigenvalue_bound < -1e-3)
+              pcout << "warning: " << radius_parameter << " = " << request.radius
+                    << " m: the nonlocal weights have a negative eigenvalue (<= " << nonlocal_eigenvalue_bound
+                    << "), so the averaged strain increment has a negative-stiffness mode and an explicit run "
+                       "grows it at any time step; cut the kernel further out (a Gaussian at 3 l or more: "
+                       "Nonlocal radius >= 3 x Gaussian length)"
+                    << std::endl;
+          }
         if (nonlocal_self_mean > 0.2)
           pcout << "warning: " << radius_parameter << " = " << request.radius
                 << " m hardly averages on this mesh (mean self weight " << nonlocal_self_mean

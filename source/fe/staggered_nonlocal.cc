@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <iomanip>
 #include <limits>
@@ -204,6 +205,8 @@ namespace fracas
     // ---- normalized weights, eq. 4.42, over the points that exist -------------------------
     row.assign(1, 0);
     self.resize(n_local);
+    sym_scale.resize(n_local);
+    start.resize(n_local);
     double mean_estimate = 0.;
     // Reserve the CSR from the mean point density (a ball of radius R around each point), so that
     // it is not copied while it grows (at R = 6 h it holds ~430 entries per point).
@@ -296,6 +299,19 @@ namespace fracas
           }
         // sum >= alpha(0) V_I > 0: the point itself is always in its neighbourhood (eq. 4.43).
         self[i] = w_self / sum;
+        // alpha(0) = 1, so w_self = V_I and D_I V_I = w_self^2 / self_I.
+        sym_scale[i] = w_self / std::sqrt(self[i]);
+        {
+          std::uint64_t z = 0x9e3779b97f4a7c15ULL;
+          for (int d = 0; d < dim; ++d)
+            {
+              z ^= static_cast<std::uint64_t>(std::llround(x[i][d] * 1e9)) + 0x9e3779b97f4a7c15ULL + (z << 6) + (z >> 2);
+              z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+              z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+              z ^= z >> 31;
+            }
+          start[i] = (z & 1ULL) ? 1. : -1.;
+        }
         for (unsigned int k = 0; k < idx.size(); ++k)
           {
             col.push_back(idx[k]);
@@ -437,6 +453,45 @@ namespace fracas
           for (unsigned int c = 0; c < n_comp; ++c)
             shares[std::size_t(i) * n_comp + c] += weight[k] * v[c]; // eq. 4.45, J != I at step n
         }
+  }
+
+  template <int dim>
+  double StaggeredNonlocal<dim>::smallest_eigenvalue_bound(const unsigned int iterations) const
+  {
+    const double        c = 0.55; // c - lambda_min dominates |c - 1| while lambda_min < 2 c - 1 = 0.1
+    std::vector<double> u(start), v(n_local), Su(n_local);
+    double              lowest = 1.;
+    for (unsigned int it = 0; it < iterations; ++it)
+      {
+        double uu = 0.;
+        for (const double a : u)
+          uu += a * a;
+        MPI_Allreduce(MPI_IN_PLACE, &uu, 1, MPI_DOUBLE, MPI_SUM, comm);
+        if (!(uu > 0.))
+          break;
+        const double inv = 1. / std::sqrt(uu);
+        for (unsigned int i = 0; i < n_local; ++i)
+          {
+            u[i] *= inv;
+            v[i] = u[i] / sym_scale[i];
+          }
+        // S u = Y alpha* (Y^-1 u), over the owned rows and the ghosts' values
+        const std::vector<double> g = exchange(v, 1);
+        double                    uSu = 0.;
+        for (unsigned int i = 0; i < n_local; ++i)
+          {
+            double a = self[i] * v[i];
+            for (unsigned int k = row[i]; k < row[i + 1]; ++k)
+              a += weight[k] * (col[k] < n_local ? v[col[k]] : g[col[k] - n_local]);
+            Su[i] = sym_scale[i] * a;
+            uSu += u[i] * Su[i];
+          }
+        MPI_Allreduce(MPI_IN_PLACE, &uSu, 1, MPI_DOUBLE, MPI_SUM, comm);
+        lowest = std::min(lowest, uSu);
+        for (unsigned int i = 0; i < n_local; ++i)
+          u[i] = c * u[i] - Su[i];
+      }
+    return lowest;
   }
 
   template <int dim>

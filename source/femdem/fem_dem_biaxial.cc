@@ -579,6 +579,7 @@ namespace fracas::femdem
         n_pts = dealii::Utilities::MPI::sum(n_pts, comm);
         m.set("nonlocal_self_weight_min", w_min).set("nonlocal_self_weight_max", w_max);
         m.set("nonlocal_self_weight_mean", n_pts ? w_sum / n_pts : 0.);
+        m.set("nonlocal_weights_smallest_eigenvalue_bound", P.nonlocal_eigenvalue_bound);
       }
     report_dem_metrics(m, dems, P.critical_time_step() * std::sqrt(mass_scaling), 0., comm, mass_damping);
     Json &tm = s.object("timers");

@@ -11,6 +11,9 @@
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/grid_tools.h>
 #include <deal.II/grid/tria.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/lapack_full_matrix.h>
+#include <deal.II/lac/vector.h>
 
 #include <fracas/fe/staggered_nonlocal.h>
 #include <fracas/material/nonlocal_kernel.h>
@@ -350,4 +353,74 @@ BOOST_AUTO_TEST_CASE(volume_weights_on_a_graded_mesh)
   for (unsigned int i = 0; i < x.size(); ++i)
     worst_uniform = std::max(worst_uniform, std::abs(uniform.self_weight(i) - seed.self_weight(i)));
   BOOST_TEST(Utilities::MPI::max(worst_uniform, MPI_COMM_WORLD) < 1e-14);
+}
+
+namespace
+{
+  /** Centres of the owned (or all) cells of the biaxial specimen's 40 mm x 105 mm on an nx x ny mesh. */
+  std::vector<Point<2>> specimen_centres(MPI_Comm comm, const bool owned_only, const unsigned int nx, const unsigned int ny)
+  {
+    Triangulation<2> serial;
+    GridGenerator::subdivided_hyper_rectangle(serial, {nx, ny}, Point<2>(0, 0), Point<2>(0.04, 0.105));
+    parallel::distributed::Triangulation<2> tria(comm);
+    tria.copy_triangulation(serial);
+    std::vector<Point<2>> x;
+    for (const auto &cell : tria.active_cell_iterators())
+      if (!owned_only || cell->is_locally_owned())
+        x.push_back(cell->center());
+    return x;
+  }
+
+  /** The exact smallest eigenvalue of the normalized Gaussian weights on the points, from the
+      symmetric form a_IJ / sqrt(D_I D_J) (dense, LAPACK). */
+  double exact_smallest_eigenvalue(const std::vector<Point<2>> &x, const double R, const double l)
+  {
+    const unsigned int       n = x.size();
+    LAPACKFullMatrix<double> A(n, n);
+    std::vector<double>      D(n, 0.);
+    for (unsigned int i = 0; i < n; ++i)
+      for (unsigned int j = 0; j < n; ++j)
+        {
+          const double r = x[i].distance(x[j]);
+          A(i, j)        = r < R ? std::exp(-r * r / (l * l)) : 0.;
+          D[i] += A(i, j);
+        }
+    for (unsigned int i = 0; i < n; ++i)
+      for (unsigned int j = 0; j < n; ++j)
+        A(i, j) /= std::sqrt(D[i] * D[j]);
+    Vector<double>     ev;
+    FullMatrix<double> vec;
+    A.compute_eigenvalues_symmetric(-1., 0.1, 1e-13, ev, vec);
+    double lo = 1.;
+    for (const double e : ev)
+      lo = std::min(lo, e);
+    return lo;
+  }
+} // namespace
+
+BOOST_AUTO_TEST_CASE(smallest_eigenvalue_bound_finds_the_negative_mode_of_a_gaussian_cut_at_2l)
+{
+  // The biaxial specimen's 16 x 42 mesh (h = 2.5 mm): a Gaussian of l = 3.375 mm cut at R = 2 l
+  // (prm/fem_dem_biaxial.prm's kernel) has a negative eigenvalue there (-0.0074); cut at 3 l it
+  // has none below -1e-4. The bound is an upper bound of the exact value and finds it.
+  const double l = 3.375e-3;
+  const auto   x = specimen_centres(MPI_COMM_WORLD, true, 16, 42);
+  const auto   all = specimen_centres(MPI_COMM_SELF, false, 16, 42);
+  for (const double R : {2 * l, 3 * l})
+    {
+      const fracas::StaggeredNonlocal<2> op(MPI_COMM_WORLD, x, R, l);
+      const double                       bound = op.smallest_eigenvalue_bound();
+      const double                       exact = exact_smallest_eigenvalue(all, R, l);
+      BOOST_TEST_MESSAGE("R = " << R / l << " l: bound " << bound << ", exact " << exact);
+      BOOST_TEST(bound >= exact - 1e-12);
+      BOOST_TEST(bound - exact < 2e-3);
+      if (R < 2.5 * l)
+        BOOST_TEST(bound < -5e-3); // the warning's -1e-3 is passed (measured -0.0074)
+      else
+        BOOST_TEST(bound > -1e-3);
+    }
+  // The strong average of the seed's bell kernel on a 1D row (scripts/nonlocal_kernel_spectrum.py:
+  // -0.04 with 2 Gauss points per cell) is negative too; on the specimen's centres at R = 2.7 h:
+  const fracas::StaggeredNonlocal<2> bell(MPI_COMM_WORLD, x, 6.75e-3);
+  BOOST_TEST(bell.smallest_eigenvalue_bound() < -1e-3);
 }

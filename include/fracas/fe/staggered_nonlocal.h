@@ -71,6 +71,17 @@ namespace fracas
     /** Ghost values of a field [ghost][component] (collective). */
     std::vector<double> exchange(const std::vector<double> &values, unsigned int n_comp) const;
 
+    /** An upper bound of the smallest eigenvalue of the weight matrix (alpha*_IJ): the smallest
+        Rayleigh quotient met in `iterations` power iterations on 0.55 I - S, where
+        S = Y alpha* Y^-1 (Y_I = sqrt(D_I V_I), D_I the row sum before normalization) is symmetric
+        with alpha*'s eigenvalues. A negative value proves a negative eigenvalue: averaged, the
+        field's mode of that eigenvector is reversed, so an averaged strain gets a
+        negative-stiffness mode (a Gaussian cut at 2 l has one once R / h passes about 2.7:
+        results/fem_dem_biaxial_dm.md). The start vector is a hash of the positions, so the
+        bound does not depend on the number of ranks beyond rounding. Does not touch the rows
+        apply() visits. Collective. */
+    double smallest_eigenvalue_bound(unsigned int iterations = 300) const;
+
     /** Stored neighbour pairs (CSR entries) of the owned points. */
     std::size_t n_pairs() const { return col.size(); }
     /** Of the last apply(): rows summed, and points (owned + ghost) with a non-zero value. */
@@ -90,6 +101,8 @@ namespace fracas
     // CSR over owned points, J != I.
     std::vector<unsigned int> row, col;
     std::vector<double>       weight, self;
+    // Y_I of smallest_eigenvalue_bound() and its start vector (+-1 from a hash of the position).
+    std::vector<double>       sym_scale, start;
     // Transposed pattern of the ghost columns: for ghost g, the owned rows that hold it.
     std::vector<unsigned int> ghost_row_start, ghost_rows;
     // The rows apply() sums, kept from call to call (mutable: apply() is logically const):
