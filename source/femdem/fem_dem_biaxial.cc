@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -352,6 +353,7 @@ namespace fracas::femdem
     double R_top = 0., R_bot = 0., KE = 0., W_ext = 0.;
     double M_top = 0., max_moment_ratio_after_ramp = 0.; // the driver's moment on the specimen about the top's centre
     double peak_q = -1e300, peak_strain = 0., max_mismatch_after_ramp = 0., max_ke_ratio_after_ramp = 0.;
+    double min_ke_ratio_after_ramp = 1e300;
     double sxx_dev_max = 0.;
     auto   wall_now = [&]() { return std::chrono::duration<double>(clock::now() - t0).count(); };
     auto   write_rows = [&](const unsigned long n, const bool with_elements) {
@@ -463,6 +465,29 @@ namespace fracas::femdem
           }
         if (q_now > peak_q)
           peak_q = q_now, peak_strain = -u_top_centre() / height;
+        // A blow-up: the kinetic energy passes the work done on the specimen and has grown a
+        // hundredfold from its lowest share. Every healthy run here stays below 0.04 past its first
+        // tenth; an averaged strain with near-zero or negative weight eigenvalues on a fine mesh
+        // grows past the peak (results/fem_dem_biaxial_dm.md). KE and W_ext are the same on every
+        // rank, so all ranks stop at the same step.
+        if (t >= ramp_time && n > 0 && W_ext > 0.)
+          {
+            const double ratio = KE / W_ext;
+            if (ratio > 0.)
+              min_ke_ratio_after_ramp = std::min(min_ke_ratio_after_ramp, ratio);
+            if (ratio > 1. && ratio > 100. * min_ke_ratio_after_ramp)
+              {
+                std::ostringstream why;
+                why << "the kinetic energy is " << ratio << " times the work done on the specimen (its lowest share was "
+                    << min_ke_ratio_after_ramp << "): the explicit solution is unstable";
+                stop_reason = why.str();
+                stop_step   = n;
+                write_rows(n, true);
+                std::cout << "fem dem biaxial: stopped at step " << n << " (axial strain " << -u_top_centre() / height
+                          << "): " << stop_reason << std::endl;
+                break;
+              }
+          }
         const bool out_el = n % element_interval == 0 || n == n_steps;
         if (out_el || n % output_interval == 0)
           {
