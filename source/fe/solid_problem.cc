@@ -214,9 +214,10 @@ namespace fracas
         // strains of Ch. 4 are not a stiffness, so their average is not checked.
         if (request.current_strain_increment)
           {
-            nonlocal_eigenvalue_bound = op.smallest_eigenvalue_bound();
-            pcout << "staggered nonlocal: smallest eigenvalue of the weights <= " << nonlocal_eigenvalue_bound
-                  << std::endl;
+            const double m            = request.average_fraction;
+            nonlocal_eigenvalue_bound = 1. - m + m * op.smallest_eigenvalue_bound();
+            pcout << "staggered nonlocal: smallest eigenvalue of the weights"
+                  << (m < 1. ? " mixed with the own increment" : "") << " <= " << nonlocal_eigenvalue_bound << std::endl;
             if (nonlocal_eigenvalue_bound < -1e-3)
               pcout << "warning: " << radius_parameter << " = " << request.radius
                     << " m: the nonlocal weights have a negative eigenvalue (<= " << nonlocal_eigenvalue_bound

@@ -33,6 +33,13 @@ namespace fracas
                       "at most R (the cut kernel's weights lose positive definiteness as l grows: "
                       "scripts/fem_dem_biaxial.py prints their smallest eigenvalue on its meshes). "
                       "Only with Kernel = gaussian.");
+    prm.declare_entry("Nonlocal fraction", "1", Patterns::Double(0., 1.),
+                      "m: the base model is driven by (1 - m) de + m <de>, the point's own increment and its "
+                      "average mixed. 1 (the default): the seed's eq. 2.58, the average alone. Below 1 (not in "
+                      "the seed) the strain keeps a local share, so the modes the average does not see (a "
+                      "checkerboard of the element strains, once R spans several elements) keep (1 - m) of "
+                      "their stiffness: the weights' eigenvalues become 1 - m + m lambda >= 1 - m for a positive "
+                      "semi-definite kernel (results/fem_dem_biaxial_dm.md).");
     prm.declare_entry("Nonlocal radius", "0", Patterns::Double(0.),
                       "R (m) of the bell kernel (eqs. 2.59, 4.41): the strain increments of the "
                       "quadrature points within R are averaged (the seed's 2R = 13.5 mm biaxial "
@@ -56,6 +63,8 @@ namespace fracas
     require(l <= R, p + "Gaussian length", "must not exceed the Nonlocal radius (0: R / 3)");
     require(l == 0. || gaussian, p + "Gaussian length", "only with Kernel = gaussian (leave it 0 for bell)");
     gaussian_length = l > 0. ? l : R / 3.;
+    fraction        = prm.get_double("Nonlocal fraction");
+    require(fraction > 0., p + "Nonlocal fraction", "must be in (0, 1] (0 would be the base model alone)");
     auto m = create_base_material<dim>(prm, "Nonlocal strain increment", name, p + "Base model");
     require(!m->nonlocal_request().enabled, p + "Base model",
             "'" + name + "' already uses the staggered nonlocal operator (its own Regularization); "
@@ -126,6 +135,7 @@ namespace fracas
     r.share       = share_index();
     r.current_strain_increment = true; // the solver writes this step's increments first
     r.gaussian_length          = gaussian ? (gaussian_length > 0. ? gaussian_length : radius / 3.) : 0.;
+    r.average_fraction         = fraction;
     return r;
   }
 
@@ -160,7 +170,8 @@ namespace fracas
         for (unsigned int i = 0; i < dim; ++i)
           for (unsigned int j = i; j < dim; ++j, ++k)
             {
-              avg[i][j] = self[q] * de[i][j] + c[share_index() + k]; // eq. 2.58
+              // eq. 2.58 (fraction = 1), or mixed with the point's own increment
+              avg[i][j] = (1. - fraction + fraction * self[q]) * de[i][j] + fraction * c[share_index() + k];
               s[increment_index() + k] = de[i][j];                   // what the neighbours read
               s[share_index() + k]     = c[share_index() + k];
             }
@@ -185,7 +196,7 @@ namespace fracas
         out.stored_energy_density[q]     = bout.stored_energy_density[q];
         out.dissipated_energy_density[q] = bout.dissipated_energy_density[q];
         if (in.need_tangent)
-          out.tangent[q] = self[q] * bout.tangent[q];
+          out.tangent[q] = (1. - fraction + fraction * self[q]) * bout.tangent[q];
       }
   }
 

@@ -107,6 +107,42 @@ BOOST_AUTO_TEST_CASE(transparent_without_pre_pass_then_driven_by_the_average)
   BOOST_TEST(std::abs(state[d.strain_index() + 0] - seen[0][0]) <= 1e-18);
 }
 
+BOOST_AUTO_TEST_CASE(nonlocal_fraction_mixes_the_own_increment_in)
+{
+  // Nonlocal fraction m (not in the seed): the base sees (1 - m) de + m (w de + share), and the
+  // tangent is (1 - m + m w) times the base's; the request carries m for the eigenvalue check.
+  std::string text = elastic;
+  text.replace(text.find("    set Nonlocal radius"), 0, "    set Nonlocal fraction = 0.8\n");
+  auto        m = make_material(text);
+  const auto &d = dynamic_cast<const NonlocalStrainIncrement<2> &>(*m);
+  const SymmetricTensor<4, 2> C = d.base_model().elastic_stiffness();
+  BOOST_TEST(m->nonlocal_request().average_fraction == 0.8);
+  std::vector<double> committed(m->n_state_variables()), state;
+  m->initialize_state(make_array_view(committed));
+  const auto s = tensor(5e-5, 1e-5, -1e-5);
+  committed[d.self_weight_index()] = 0.25;
+  committed[d.share_index() + 0]   = s[0][0];
+  committed[d.share_index() + 1]   = s[0][1];
+  committed[d.share_index() + 2]   = s[1][1];
+  state                            = committed;
+  MaterialInputs<2>  in(1);
+  MaterialOutputs<2> out(1);
+  const auto         de = tensor(-2e-5, 4e-5, 3e-5);
+  in.strain[0]           = de;
+  in.strain_increment[0] = de;
+  in.committed[0]        = make_array_view(std::as_const(committed));
+  in.state[0]            = make_array_view(state);
+  in.need_tangent        = true;
+  m->evaluate(in, out);
+  const SymmetricTensor<2, 2> seen = 0.2 * de + 0.8 * (0.25 * de + s);
+  BOOST_TEST((out.stress[0] - C * seen).norm() <= 1e-12 * (C * seen).norm());
+  BOOST_TEST((out.tangent[0] - (0.2 + 0.8 * 0.25) * C).norm() <= 1e-12 * C.norm());
+  BOOST_TEST(state[d.increment_index() + 0] == de[0][0]); // the neighbours still read the own increment
+  std::string zero = elastic;
+  zero.replace(zero.find("    set Nonlocal radius"), 0, "    set Nonlocal fraction = 0\n");
+  BOOST_CHECK_THROW(make_material(zero), InputError);
+}
+
 BOOST_AUTO_TEST_CASE(bad_input_is_refused)
 {
   std::string nonlocal_base = elastic;

@@ -171,7 +171,8 @@ namespace fracas
     /** The nonlocal operator's self weights alpha*_II over all points (how well R resolves the
         mesh; written to summary.json). */
     double nonlocal_self_mean = 1., nonlocal_self_min = 1., nonlocal_self_max = 1.;
-    /** StaggeredNonlocal::smallest_eigenvalue_bound() of an averaged strain increment (1: not computed). */
+    /** 1 - m + m StaggeredNonlocal::smallest_eigenvalue_bound() of an averaged strain increment, m its
+        NonlocalRequest::average_fraction (1: not computed). */
     double nonlocal_eigenvalue_bound = 1.;
 
     // ---- implicit (issue 5) ---------------------------------------------------------------

@@ -58,6 +58,10 @@ namespace fracas
         true: alpha(r_IJ) V_J, V_J the point's integration volume (JxW), the quadrature of the
         integral of eqs. 4.39-4.40; the two agree on a uniform mesh. Not in the seed. */
     bool volume_weights = false;
+    /** The share m of the average in the strain the material sees, (1 - m) own + m averaged
+        (NonlocalStrainIncrement's 'Nonlocal fraction'; 1: eq. 2.58). Only the eigenvalue check of
+        the weights reads it: the mixed strain's modes have 1 - m + m lambda. */
+    double average_fraction = 1.;
   };
 
   template <int dim>

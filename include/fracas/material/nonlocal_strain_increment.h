@@ -86,6 +86,7 @@ namespace fracas
     double                         radius = 0.;
     bool                           gaussian = true; // Kernel = gaussian (l = R / 3), else bell
     double                         gaussian_length = 0.; // Gaussian length (0 before parsing: R / 3)
+    double                         fraction = 1.;        // Nonlocal fraction m (1: eq. 2.58)
     unsigned int                   n_base = 0;
   };
 } // namespace fracas
