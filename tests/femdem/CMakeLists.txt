@@ -38,3 +38,5 @@ fracas_add_unit_test(femdem_corotational_point corotational_point.cc LIBS fracas
 add_test(NAME femdem_box_corotational_exit_2
   COMMAND sh -c "rm -rf ${CMAKE_CURRENT_BINARY_DIR}/corot_out; out=$($<TARGET_FILE:fracas> ${CMAKE_SOURCE_DIR}/prm/fem_dem_one_element_biaxial.prm --output-dir ${CMAKE_CURRENT_BINARY_DIR}/corot_out --set 'Finite elements/Kinematics=corotational' 2>&1); rc=$?; echo \"$out\"; echo rc=$rc; test $rc -eq 2 && echo \"$out\" | grep -q 'Finite elements/Kinematics' && test ! -e ${CMAKE_CURRENT_BINARY_DIR}/corot_out")
 set_tests_properties(femdem_box_corotational_exit_2 PROPERTIES LABELS "input;fast")
+# Example (d)'s scene with Dafalias-Manzari points: completes and softens; the hardening floor; the nonlocal weights' eigenvalue warning.
+fracas_add_script_test(regression_femdem_biaxial_dm ${CMAKE_CURRENT_SOURCE_DIR}/biaxial_dm.py "regression;fast")
