@@ -13,6 +13,7 @@ Usage (repository root, after building `fracas`):
   (all four sets of session 27: bash scripts/fem_dem_biaxial_dm_study.sh)
   REGS=nonlocal: only these regularizations (default "local nonlocal")
   FRACTION=0.9: the nonlocal runs' Nonlocal fraction m (default 1, the seed's eq. 2.58)
+  DT_FACTOR=0.5: every run at this multiple of its time step
 
 Measures:
 - q = (q_top + q_bottom) / 2 (the mean of the top's and the bottom's deviator; their difference is inertia),
@@ -54,7 +55,7 @@ REGS = os.environ.get("REGS", "local nonlocal").split()
 # LABEL, PRODUCER: the title and the command named in the md, for runs of another prm analysed here
 # (scripts/fem_dem_biaxial_16x42.sh: the DEM cells of prm/fem_dem_biaxial.prm on 16 x 42)
 LABEL = os.environ.get("LABEL", "Dafalias-Manzari points (e0 = 0.55, p0 = 416 kPa)")
-_env = " ".join(f'{k}="{os.environ[k]}"' for k in ("NONLOCAL", "FRACTION", "FROM", "REGS", "MESHES", "OUT", "TAG")
+_env = " ".join(f'{k}="{os.environ[k]}"' for k in ("NONLOCAL", "FRACTION", "DT_FACTOR", "FROM", "REGS", "MESHES", "OUT", "TAG")
                 if os.environ.get(k))
 PRODUCER = os.environ.get("PRODUCER", (_env + " " if _env else "") +
                           "/usr/bin/python3 scripts/fem_dem_biaxial_dm.py (prm/fem_dem_biaxial_dm.prm)")
@@ -66,7 +67,8 @@ if os.environ.get("NONLOCAL"):  # "R l" (m): another kernel for the nonlocal run
 # FROM=0.01: the band's increment from the snapshot nearest this axial strain instead of the peak (the DEM runs, whose
 # peak is a noisy plateau from about 0.5 % to 3.5 %)
 FROM = float(os.environ["FROM"]) if os.environ.get("FROM") else None
-FRACTION = float(os.environ.get("FRACTION", "1"))  # Nonlocal fraction m of the nonlocal runs (1: the seed's eq. 2.58)
+FRACTION = float(os.environ.get("FRACTION", "1"))
+DT_FACTOR = float(os.environ.get("DT_FACTOR", "1"))  # times the time step (and the output intervals / it)  # Nonlocal fraction m of the nonlocal runs (1: the seed's eq. 2.58)
 POST = [0.05, 0.06, 0.07, 0.08, 0.09, 0.10]
 SETS = [("coarse / medium / fine", ["coarse", "medium", "fine"]), ("16x42 / 24x63 / 32x84", ["16x42", "24x63", "32x84"]),
         ("fine to 32x84 (four)", ["fine", "16x42", "24x63", "32x84"])]
@@ -89,7 +91,7 @@ def run_dir(mesh, reg):
 
 
 def command(mesh, reg):
-    f = h_of(mesh) / H_COARSE
+    f = h_of(mesh) / H_COARSE * DT_FACTOR
     S = "Scene/Fem dem biaxial"
     cmd = [EXE, PRM, "--output-dir", run_dir(mesh, reg), "--set", f"{S}/Mesh={mesh}", "--set",
            f"{S}/Time step={DT_COARSE * f:.6g}", "--set", f"{S}/Output interval={max(1, round(OUT_EVERY / f))}",
