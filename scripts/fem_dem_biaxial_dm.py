@@ -29,6 +29,7 @@ Measures:
   points see; for a local run it is its field averaged the same way, for comparison.
 """
 import csv
+import functools
 import json
 import math
 import os
@@ -42,6 +43,9 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from fem_dem_biaxial import read_csv, smooth  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 EXE = os.path.join(ROOT, os.environ.get("BUILD", "build"), "fracas")
@@ -126,18 +130,6 @@ def run_all():
         time.sleep(1)
 
 
-def read_csv(path):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    return {k: np.array([float(x[k]) for x in rows]) for k in rows[0]}
-
-
-def smooth(y, n=5):
-    k = np.ones(n) / n
-    p = np.pad(y, (n // 2, n // 2), mode="edge")
-    return np.convolve(p, k, mode="valid")
-
-
 def grid(el, step, key):
     m = el["step"] == step
     nx, ny = int(el["column"].max()), int(el["row"].max())
@@ -204,24 +196,28 @@ def band_measure(d):
                 rows=len(wx), y_from=1e3 * yc[a], y_to=1e3 * yc[b - 1])
 
 
-def weights(nx, ny):
-    """The scene's normalized weights alpha*_IJ on the element centres (Gaussian of l = ELL cut at R; one point per
-    element, uniform volumes). The accumulated averaged strain of a point is W eps exactly: W is fixed and the
-    neighbours' increments are the current step's (NonlocalRequest::current_strain_increment)."""
+@functools.lru_cache(maxsize=None)
+def kernel(nx, ny, r_cut, ell):
+    """The unnormalized Gaussian weights a_IJ = exp(-r^2 / ell^2), cut at r_cut, between the element centres (one
+    point per element, uniform volumes, as the scene's one-point mesh)."""
     X, Y = np.meshgrid((np.arange(nx) + 0.5) * W / nx, (np.arange(ny) + 0.5) * H / ny)
     P = np.c_[X.ravel(), Y.ravel()]
     d = np.sqrt(((P[:, None, :] - P[None, :, :]) ** 2).sum(-1))
-    a = np.where(d < R, np.exp(-(d / ELL) ** 2), 0.0)
+    return np.where(d < r_cut, np.exp(-(d / ell) ** 2), 0.0)
+
+
+@functools.lru_cache(maxsize=None)
+def weights(nx, ny):
+    """The scene's normalized weights alpha*_IJ (the kernel of the runs). The accumulated averaged strain of a point
+    is W eps exactly: W is fixed and the neighbours' increments are the current step's
+    (NonlocalRequest::current_strain_increment)."""
+    a = kernel(nx, ny, R, ELL)
     return a / a.sum(1, keepdims=True)
 
 
 def smallest_eigenvalue(nx, ny, r_cut, ell):
-    """The exact smallest eigenvalue of the normalized weights (Gaussian of ell cut at r_cut) on the element centres,
-    from their symmetric form a_IJ / sqrt(D_I D_J)."""
-    X, Y = np.meshgrid((np.arange(nx) + 0.5) * W / nx, (np.arange(ny) + 0.5) * H / ny)
-    P = np.c_[X.ravel(), Y.ravel()]
-    d = np.sqrt(((P[:, None, :] - P[None, :, :]) ** 2).sum(-1))
-    a = np.where(d < r_cut, np.exp(-(d / ell) ** 2), 0.0)
+    """The exact smallest eigenvalue of the normalized weights, from their symmetric form a_IJ / sqrt(D_I D_J)."""
+    a = kernel(nx, ny, r_cut, ell)
     D = a.sum(1)
     return float(np.linalg.eigvalsh(a / np.sqrt(np.outer(D, D))).min())
 
@@ -250,15 +246,14 @@ def analyse():
             sp = min(steps, key=lambda st: abs(strain_of[st] - (FROM if FROM is not None else c["axial_strain"][ip])))
             sl = steps[-1]
             dg = shear(el, sl) - shear(el, sp)
-            dy = -(grid(el, sl, "eps_yy") - grid(el, sp, "eps_yy"))
             wall = float(open(os.path.join(d, "time")).read()) if os.path.exists(os.path.join(d, "time")) else np.nan
             # the band of the averaged strain, the strain the nonlocal run's points see (for both runs: the local run's
             # field averaged as if it were nonlocal, for comparison)
             Wm = weights(*dims(m))
             dga = averaged_shear(el, sl, Wm) - averaged_shear(el, sp, Wm)
-            runs[(m, r)] = dict(s=s, c=c, q=q, qs=qs, ip=ip, dg=dg, dy=dy, bm=band_measure(dg), bma=band_measure(dga),
+            runs[(m, r)] = dict(s=s, c=c, q=q, qs=qs, ip=ip, dg=dg, bm=band_measure(dg), bma=band_measure(dga),
                                 wall=wall,
-                                peak_snap=strain_of[sp], last=strain_of[sl], gamma_last=shear(el, sl))
+                                peak_snap=strain_of[sp], last=strain_of[sl])
     if not runs:
         print("no runs in", OUT)
         return
@@ -347,6 +342,7 @@ def plot(runs):
     fig.savefig(os.path.join(RES, f"fem_dem_biaxial_dm{TAG}_contours.png"), dpi=110)
 
 
+@functools.lru_cache(maxsize=None)
 def commit():
     try:
         return subprocess.run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
